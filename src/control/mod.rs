@@ -1,0 +1,1 @@
+//! Control laws, free of any FFI.

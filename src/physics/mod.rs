@@ -1,0 +1,1 @@
+//! Plant dynamics, free of any FFI.
