@@ -1,0 +1,233 @@
+//! The quadrotor's attitude and altitude dynamics (MODEL.md "Plant").
+//!
+//! Each of the four channels (roll, pitch, yaw, altitude) is a position-like state `p` and
+//! a rate-like state `r`:
+//!
+//! ```text
+//! p' = r + d            (d: mismatched disturbance, kinematic row)
+//! r' = F(x) + B(x)*U + D (D: matched disturbance, rate row)
+//! ```
+
+use nalgebra::SVector;
+
+/// Number of states: `[phi, dphi, theta, dtheta, psi, dpsi, z, dz]`.
+pub const N_STATES: usize = 8;
+
+/// Number of control channels: roll, pitch, yaw, altitude.
+pub const N_CHANNELS: usize = 4;
+
+/// The plant state `[phi, dphi, theta, dtheta, psi, dpsi, z, dz]` (rad, rad/s, m, m/s).
+pub type State = SVector<f64, N_STATES>;
+
+/// Index in [`State`] of the position-like state of `channel` (phi, theta, psi, z).
+pub const fn position_index(channel: usize) -> usize {
+    2 * channel
+}
+
+/// Index in [`State`] of the rate-like state of `channel` (dphi, dtheta, dpsi, dz).
+pub const fn rate_index(channel: usize) -> usize {
+    2 * channel + 1
+}
+
+/// Physical parameters of the airframe (Table 1 of the paper).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Airframe {
+    /// Mass [kg].
+    pub m: f64,
+    /// Gravitational acceleration [m/s2].
+    pub g: f64,
+    /// Rotor inertia [kg.m2].
+    pub jr: f64,
+    /// Moment of inertia about the body x axis [kg.m2].
+    pub ixx: f64,
+    /// Moment of inertia about the body y axis [kg.m2].
+    pub iyy: f64,
+    /// Moment of inertia about the body z axis [kg.m2].
+    pub izz: f64,
+    /// Arm length [m]; it sits inside `b1..b3`, so the moment of input `U` is `l*U`.
+    pub l: f64,
+    /// Relative rotor speed of the gyroscopic terms [rad/s]; 0 for balanced rotors.
+    pub omega_r: f64,
+}
+
+impl Default for Airframe {
+    /// Table 1 of the paper, with balanced rotors (`omega_r = 0`).
+    fn default() -> Self {
+        Self {
+            m: 0.18,
+            g: 9.81,
+            jr: 6.5e-7,
+            ixx: 2.5e-4,
+            iyy: 2.32e-4,
+            izz: 3.73e-4,
+            l: 0.225,
+            omega_r: 0.0,
+        }
+    }
+}
+
+impl Airframe {
+    /// The drift coefficients `[a1, a2, a3, a4, a5]` of eq. 6.
+    pub fn drift_coefficients(&self) -> [f64; 5] {
+        [
+            (self.iyy - self.izz) / self.ixx,
+            self.jr / self.ixx,
+            (self.izz - self.ixx) / self.iyy,
+            self.jr / self.iyy,
+            (self.ixx - self.iyy) / self.izz,
+        ]
+    }
+
+    /// The input coefficients `[b1, b2, b3, b4] = [l/Ixx, l/Iyy, l/Izz, 1/m]` of eq. 6.
+    pub fn input_coefficients(&self) -> [f64; 4] {
+        [
+            self.l / self.ixx,
+            self.l / self.iyy,
+            self.l / self.izz,
+            1.0 / self.m,
+        ]
+    }
+
+    /// The drift `F_i(x)` of each rate row: roll, pitch, yaw, altitude.
+    pub fn drift(&self, x: &State) -> [f64; 4] {
+        let [a1, a2, a3, a4, a5] = self.drift_coefficients();
+        let (dphi, dtheta, dpsi) = (x[1], x[3], x[5]);
+        [
+            a1 * dtheta * dpsi - a2 * dtheta * self.omega_r,
+            a3 * dphi * dpsi + a4 * dphi * self.omega_r,
+            a5 * dphi * dtheta,
+            -self.g,
+        ]
+    }
+
+    /// The input gain `B_i(x)` of each rate row: `b1, b2, b3, b4*cos(phi)*cos(theta)`.
+    pub fn input_gain(&self, x: &State) -> [f64; 4] {
+        let [b1, b2, b3, b4] = self.input_coefficients();
+        [b1, b2, b3, b4 * thrust_projection(x)]
+    }
+
+    /// The thrust that balances gravity in level flight, `m*g` [N].
+    pub fn hover_thrust(&self) -> f64 {
+        self.m * self.g
+    }
+
+    /// Whether every parameter is finite and the mass, the inertias and the arm length are
+    /// positive, so that `a_i`, `b_i` are finite.
+    pub fn is_physical(&self) -> bool {
+        let all_finite = [
+            self.m,
+            self.g,
+            self.jr,
+            self.ixx,
+            self.iyy,
+            self.izz,
+            self.l,
+            self.omega_r,
+        ]
+        .iter()
+        .all(|v| v.is_finite());
+        all_finite
+            && self.m > 0.0
+            && self.ixx > 0.0
+            && self.iyy > 0.0
+            && self.izz > 0.0
+            && self.l > 0.0
+    }
+}
+
+/// The vertical component `cos(phi)*cos(theta)` of the body thrust axis.
+pub fn thrust_projection(x: &State) -> f64 {
+    x[0].cos() * x[2].cos()
+}
+
+/// dx/dt for input `u` [N], mismatched disturbance `d` (kinematic rows) and matched
+/// disturbance `dm` (rate rows).
+pub fn derivative(a: &Airframe, x: &State, u: &[f64; 4], d: &[f64; 4], dm: &[f64; 4]) -> State {
+    let drift = a.drift(x);
+    let gain = a.input_gain(x);
+    let mut dx = State::zeros();
+    for channel in 0..N_CHANNELS {
+        dx[position_index(channel)] = x[rate_index(channel)] + d[channel];
+        dx[rate_index(channel)] = drift[channel] + gain[channel] * u[channel] + dm[channel];
+    }
+    dx
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn coefficients_follow_table_1() {
+        let a = Airframe::default();
+        let [a1, a2, a3, a4, a5] = a.drift_coefficients();
+        assert!((a1 - (2.32e-4 - 3.73e-4) / 2.5e-4).abs() < 1e-15);
+        assert!((a2 - 6.5e-7 / 2.5e-4).abs() < 1e-15);
+        assert!((a3 - (3.73e-4 - 2.5e-4) / 2.32e-4).abs() < 1e-15);
+        assert!((a4 - 6.5e-7 / 2.32e-4).abs() < 1e-15);
+        assert!((a5 - (2.5e-4 - 2.32e-4) / 3.73e-4).abs() < 1e-15);
+        let [b1, b2, b3, b4] = a.input_coefficients();
+        assert_eq!(
+            [b1, b2, b3, b4],
+            [900.0, 0.225 / 2.32e-4, 0.225 / 3.73e-4, 1.0 / 0.18]
+        );
+        assert!((a.hover_thrust() - 1.7658).abs() < 1e-12);
+    }
+
+    #[test]
+    fn derivative_places_disturbances_in_the_right_rows() {
+        let a = Airframe {
+            omega_r: 3.0,
+            ..Airframe::default()
+        };
+        let x = State::from_column_slice(&[0.1, 0.2, -0.3, 0.4, 0.5, -0.6, 1.0, 0.7]);
+        let u = [0.01, -0.02, 0.03, 2.0];
+        let d = [1.0, 2.0, 3.0, 4.0];
+        let dm = [10.0, 20.0, 30.0, 40.0];
+        let dx = derivative(&a, &x, &u, &d, &dm);
+        let [a1, a2, a3, a4, a5] = a.drift_coefficients();
+        let [b1, b2, b3, b4] = a.input_coefficients();
+        let expected = [
+            0.2 + 1.0,
+            a1 * 0.4 * -0.6 - a2 * 0.4 * 3.0 + b1 * 0.01 + 10.0,
+            0.4 + 2.0,
+            a3 * 0.2 * -0.6 + a4 * 0.2 * 3.0 + b2 * -0.02 + 20.0,
+            -0.6 + 3.0,
+            a5 * 0.2 * 0.4 + b3 * 0.03 + 30.0,
+            0.7 + 4.0,
+            -9.81 + b4 * 0.1f64.cos() * (-0.3f64).cos() * 2.0 + 40.0,
+        ];
+        for (got, want) in dx.iter().zip(expected) {
+            assert!(
+                (got - want).abs() < 1e-12 * want.abs().max(1.0),
+                "{got} vs {want}"
+            );
+        }
+    }
+
+    #[test]
+    fn physical_check_rejects_bad_parameters() {
+        assert!(Airframe::default().is_physical());
+        assert!(
+            !Airframe {
+                m: 0.0,
+                ..Airframe::default()
+            }
+            .is_physical()
+        );
+        assert!(
+            !Airframe {
+                ixx: f64::NAN,
+                ..Airframe::default()
+            }
+            .is_physical()
+        );
+        assert!(
+            !Airframe {
+                omega_r: f64::INFINITY,
+                ..Airframe::default()
+            }
+            .is_physical()
+        );
+    }
+}
