@@ -1,1 +1,296 @@
-fn main() {}
+//! Writes each FMU's `modelDescription.xml` from the variable tables the FMUs themselves
+//! use, and derives the GUID from that text, so the binary and its model description cannot
+//! disagree. The XML goes to `OUT_DIR`; the library embeds it, the packager copies it into
+//! the FMU, and a test checks that the copy committed under `modelDescription/` is current.
+//!
+//! The text is written with quick-xml rather than fmi-schema: fmi-schema 0.8 cannot express
+//! an empty `dependencies=""` list (the plant's "no direct feedthrough"), a `unit`, `min` or
+//! `max` on a variable. Its reader is still used, in the tests, to parse what we write.
+
+#![allow(dead_code)]
+
+use std::io;
+use std::path::PathBuf;
+
+use quick_xml::Writer;
+use quick_xml::events::{BytesDecl, Event};
+
+// The tables refer to `crate::fmi::spec`, as in the library; these modules give them that path.
+#[path = "src/models/quadrotor/variables.rs"]
+mod quadrotor_variables;
+#[path = "src/fmi/spec.rs"]
+pub mod spec;
+
+mod fmi {
+    pub use super::spec;
+}
+
+use fmi::spec::{
+    BaseType, Causality, Dependencies, Initial, LOG_CATEGORIES, ModelInfo, Start, UNITS,
+    Variability, Variable,
+};
+
+const GUID_PLACEHOLDER: &str = "{00000000-0000-0000-0000-000000000000}";
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+/// Shortest text that reads back as the same `f64`.
+fn real(x: f64) -> String {
+    format!("{x:?}")
+}
+
+fn write_units<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
+    let used: Vec<_> = UNITS
+        .iter()
+        .filter(|u| info.variables.iter().any(|v| v.unit == Some(u.name)))
+        .collect();
+    w.create_element("UnitDefinitions")
+        .write_inner_content(|w| {
+            for u in &used {
+                w.create_element("Unit")
+                    .with_attribute(("name", u.name))
+                    .write_inner_content(|w| {
+                        let mut base = w.create_element("BaseUnit");
+                        for (name, exponent) in
+                            [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)]
+                        {
+                            if exponent != 0 {
+                                base = base.with_attribute((name, exponent.to_string().as_str()));
+                            }
+                        }
+                        if u.name == "%" {
+                            base = base.with_attribute(("factor", "0.01"));
+                        }
+                        base.write_empty()?;
+                        Ok(())
+                    })?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn write_variable<W: io::Write>(w: &mut Writer<W>, v: &Variable) -> io::Result<()> {
+    let mut element = w
+        .create_element("ScalarVariable")
+        .with_attribute(("name", v.name))
+        .with_attribute(("valueReference", v.vr.to_string().as_str()))
+        .with_attribute(("description", v.description))
+        .with_attribute(("causality", causality(v.causality)))
+        .with_attribute(("variability", variability(v.variability)));
+    if let Some(initial) = v.initial() {
+        // For parameters and outputs the default `initial` is the one we use; writing it
+        // anyway documents the choice.
+        let text = match initial {
+            Initial::Exact => "exact",
+            Initial::Calculated => "calculated",
+        };
+        element = element.with_attribute(("initial", text));
+    }
+    element.write_inner_content(|w| {
+        let (tag, start) = match v.start {
+            Start::Real(s) => ("Real", s.map(real)),
+            Start::Integer(s) => ("Integer", s.map(|x| x.to_string())),
+            Start::Boolean(s) => ("Boolean", s.map(|x| x.to_string())),
+        };
+        let mut typed = w.create_element(tag);
+        if let Some(unit) = v.unit {
+            typed = typed.with_attribute(("unit", unit));
+        }
+        if v.base_type() != BaseType::Boolean {
+            let format = |x: f64| {
+                if v.base_type() == BaseType::Integer {
+                    format!("{}", x as i64)
+                } else {
+                    real(x)
+                }
+            };
+            if let Some(min) = v.min {
+                typed = typed.with_attribute(("min", format(min).as_str()));
+            }
+            if let Some(max) = v.max {
+                typed = typed.with_attribute(("max", format(max).as_str()));
+            }
+        }
+        if let Some(start) = &start {
+            typed = typed.with_attribute(("start", start.as_str()));
+        }
+        typed.write_empty()?;
+        Ok(())
+    })?;
+    Ok(())
+}
+
+/// 1-based index of a variable in `ModelVariables`.
+fn index_of(info: &ModelInfo, vr: u32) -> usize {
+    info.variables
+        .iter()
+        .position(|v| v.vr == vr)
+        .unwrap_or_else(|| panic!("{}: no variable with value reference {vr}", info.identifier))
+        + 1
+}
+
+fn write_model_structure<W: io::Write>(w: &mut Writer<W>, info: &ModelInfo) -> io::Result<()> {
+    let inputs: Vec<usize> = info
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| index_of(info, v.vr))
+        .collect();
+    w.create_element("ModelStructure")
+        .write_inner_content(|w| {
+            w.create_element("Outputs").write_inner_content(|w| {
+                for v in info
+                    .variables
+                    .iter()
+                    .filter(|v| v.causality == Causality::Output)
+                {
+                    let mut deps: Vec<usize> = match v.dependencies {
+                        Dependencies::None => vec![],
+                        Dependencies::On(vrs) => vrs.iter().map(|&vr| index_of(info, vr)).collect(),
+                        Dependencies::AllInputs => inputs.clone(),
+                    };
+                    deps.sort_unstable();
+                    let list: Vec<String> = deps.iter().map(ToString::to_string).collect();
+                    w.create_element("Unknown")
+                        .with_attribute(("index", index_of(info, v.vr).to_string().as_str()))
+                        .with_attribute(("dependencies", list.join(" ").as_str()))
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            w.create_element("InitialUnknowns")
+                .write_inner_content(|w| {
+                    // Every output is calculated during initialization from parameters and inputs;
+                    // no dependency list is given, which declares a dependency on all of them.
+                    for v in info
+                        .variables
+                        .iter()
+                        .filter(|v| v.causality == Causality::Output)
+                    {
+                        w.create_element("Unknown")
+                            .with_attribute(("index", index_of(info, v.vr).to_string().as_str()))
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn model_description(info: &ModelInfo, guid: &str) -> io::Result<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let (start, stop, step) = info.default_experiment;
+    w.create_element("fmiModelDescription")
+        .with_attribute(("fmiVersion", "2.0"))
+        .with_attribute(("modelName", info.identifier))
+        .with_attribute(("guid", guid))
+        .with_attribute(("description", info.description))
+        .with_attribute(("author", "The ndosmc developers"))
+        .with_attribute(("version", env!("CARGO_PKG_VERSION")))
+        .with_attribute(("license", "MIT OR Apache-2.0"))
+        .with_attribute(("generationTool", "ndosmc build.rs"))
+        .with_attribute(("variableNamingConvention", "flat"))
+        .with_attribute(("numberOfEventIndicators", "0"))
+        .write_inner_content(|w| {
+            w.create_element("CoSimulation")
+                .with_attribute(("modelIdentifier", info.identifier))
+                .with_attribute(("needsExecutionTool", "false"))
+                .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
+                .with_attribute(("canInterpolateInputs", "false"))
+                .with_attribute(("maxOutputDerivativeOrder", "0"))
+                .with_attribute(("canRunAsynchronuously", "false"))
+                .with_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"))
+                .with_attribute(("canNotUseMemoryManagementFunctions", "true"))
+                .with_attribute(("canGetAndSetFMUstate", "true"))
+                .with_attribute(("canSerializeFMUstate", "true"))
+                .with_attribute(("providesDirectionalDerivative", "false"))
+                .write_empty()?;
+            write_units(w, info)?;
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for (name, description) in LOG_CATEGORIES {
+                    w.create_element("Category")
+                        .with_attribute(("name", *name))
+                        .with_attribute(("description", *description))
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            w.create_element("DefaultExperiment")
+                .with_attribute(("startTime", real(start).as_str()))
+                .with_attribute(("stopTime", real(stop).as_str()))
+                .with_attribute(("stepSize", real(step).as_str()))
+                .write_empty()?;
+            w.create_element("ModelVariables")
+                .write_inner_content(|w| {
+                    for v in info.variables {
+                        write_variable(w, v)?;
+                    }
+                    Ok(())
+                })?;
+            write_model_structure(w, info)?;
+            Ok(())
+        })?;
+    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    text.push('\n');
+    Ok(text)
+}
+
+/// FNV-1a, 128 bits: a stable fingerprint of the model description text.
+fn fnv1a_128(bytes: &[u8]) -> u128 {
+    const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
+    const PRIME: u128 = 0x0000000001000000000000000000013B;
+    bytes.iter().fold(OFFSET, |hash, &b| {
+        (hash ^ u128::from(b)).wrapping_mul(PRIME)
+    })
+}
+
+fn guid_of(text: &str) -> String {
+    let h = format!("{:032x}", fnv1a_128(text.as_bytes()));
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &h[0..8],
+        &h[8..12],
+        &h[12..16],
+        &h[16..20],
+        &h[20..32]
+    )
+}
+
+fn main() -> io::Result<()> {
+    println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=src/fmi/spec.rs");
+    let out_dir = PathBuf::from(std::env::var("OUT_DIR").map_err(io::Error::other)?);
+    let models: [(&ModelInfo, &str, &str); 1] = [(
+        &quadrotor_variables::INFO,
+        "src/models/quadrotor/variables.rs",
+        "QUADROTOR",
+    )];
+    for (info, source, env_name) in models {
+        println!("cargo:rerun-if-changed={source}");
+        let draft = model_description(info, GUID_PLACEHOLDER)?;
+        let guid = guid_of(&draft);
+        let text = model_description(info, &guid)?;
+        std::fs::write(out_dir.join(format!("{}.xml", info.identifier)), text)?;
+        println!("cargo:rustc-env={env_name}_GUID={guid}");
+    }
+    Ok(())
+}

@@ -1,0 +1,265 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{7f69782e-ec1a-2ade-8b4a-e8a5305a8f12}" description="Quadrotor attitude and altitude dynamics with mismatched and matched disturbances and time-varying inertia (Maqsood and Qu, NDOSMC)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Quadrotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="%">
+      <BaseUnit factor="0.01"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Messages reported with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages reported with status fmi2Discard"/>
+    <Category name="logStatusError" description="Messages reported with status fmi2Error"/>
+    <Category name="logStatusFatal" description="Messages reported with status fmi2Fatal"/>
+    <Category name="logEvents" description="Initialization, disturbance onset and other events"/>
+    <Category name="logAll" description="Every call of an fmi2 function, with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="U1" valueReference="0" description="Roll control input; the roll moment is l*U1" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="U2" valueReference="1" description="Pitch control input; the pitch moment is l*U2" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="U3" valueReference="2" description="Yaw control input; the yaw moment is l*U3" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="U4" valueReference="3" description="Total thrust; starts at the hover thrust m*g of the default parameters" causality="input" variability="continuous">
+      <Real unit="N" start="1.7658"/>
+    </ScalarVariable>
+    <ScalarVariable name="d1_ext" valueReference="4" description="External mismatched disturbance on the roll kinematics, added to the built-in profile" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d2_ext" valueReference="5" description="External mismatched disturbance on the pitch kinematics, added to the built-in profile" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d3_ext" valueReference="6" description="External mismatched disturbance on the yaw kinematics, added to the built-in profile" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="d4_ext" valueReference="7" description="External mismatched disturbance on the altitude kinematics, added to the built-in profile" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="8" description="Roll angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="dphi" valueReference="9" description="Roll rate state (phi&apos; = dphi + d1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="10" description="Pitch angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="dtheta" valueReference="11" description="Pitch rate state (theta&apos; = dtheta + d2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="12" description="Yaw angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="dpsi" valueReference="13" description="Yaw rate state (psi&apos; = dpsi + d3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="z" valueReference="14" description="Altitude" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="dz" valueReference="15" description="Vertical velocity state (z&apos; = dz + d4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="d1" valueReference="16" description="Mismatched disturbance applied to the roll kinematics (profile plus d1_ext)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="d2" valueReference="17" description="Mismatched disturbance applied to the pitch kinematics (profile plus d2_ext)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="d3" valueReference="18" description="Mismatched disturbance applied to the yaw kinematics (profile plus d3_ext)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="d4" valueReference="19" description="Mismatched disturbance applied to the altitude kinematics (profile plus d4_ext)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="D1" valueReference="20" description="Matched disturbance applied to the roll dynamics" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="D2" valueReference="21" description="Matched disturbance applied to the pitch dynamics" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="D3" valueReference="22" description="Matched disturbance applied to the yaw dynamics" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="D4" valueReference="23" description="Matched disturbance applied to the altitude dynamics" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="m" valueReference="24" description="Mass (nominal value; see alpha4 for its variation)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-12" start="0.18"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="25" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="Jr" valueReference="26" description="Rotor inertia (gyroscopic terms)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="6.5e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ixx" valueReference="27" description="Moment of inertia about the x axis (nominal value; see alpha1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-12" start="0.00025"/>
+    </ScalarVariable>
+    <ScalarVariable name="Iyy" valueReference="28" description="Moment of inertia about the y axis (nominal value; see alpha2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-12" start="0.000232"/>
+    </ScalarVariable>
+    <ScalarVariable name="Izz" valueReference="29" description="Moment of inertia about the z axis (nominal value; see alpha3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-12" start="0.000373"/>
+    </ScalarVariable>
+    <ScalarVariable name="l" valueReference="30" description="Arm length" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1e-12" start="0.225"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_r" valueReference="31" description="Relative rotor speed w1 - w2 + w3 - w4 of the gyroscopic terms (0: balanced rotors)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi0" valueReference="32" description="Initial roll angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dphi0" valueReference="33" description="Initial roll rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta0" valueReference="34" description="Initial pitch angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dtheta0" valueReference="35" description="Initial pitch rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi0" valueReference="36" description="Initial yaw angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dpsi0" valueReference="37" description="Initial yaw rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z0" valueReference="38" description="Initial altitude" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dz0" valueReference="39" description="Initial vertical velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dist_enabled" valueReference="40" description="Apply the built-in disturbance profile of eq. 37" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="dist_onset" valueReference="41" description="Time at which the disturbance starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="6.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dist_omega" valueReference="42" description="Angular frequency of the disturbance sine" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="dist_smooth_start" valueReference="43" description="false: A*sin(omega*t) switched on at the onset (a jump, the paper&apos;s sudden injection); true: A*sin(omega*(t - onset))" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="d1_amp" valueReference="44" description="Amplitude of the mismatched roll disturbance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="d2_amp" valueReference="45" description="Amplitude of the mismatched pitch disturbance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="d3_amp" valueReference="46" description="Amplitude of the mismatched yaw disturbance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="d4_amp" valueReference="47" description="Amplitude of the mismatched altitude disturbance" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="D1_amp" valueReference="48" description="Amplitude of the matched roll disturbance (same time law)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="D2_amp" valueReference="49" description="Amplitude of the matched pitch disturbance (same time law)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="D3_amp" valueReference="50" description="Amplitude of the matched yaw disturbance (same time law)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="D4_amp" valueReference="51" description="Amplitude of the matched altitude disturbance (same time law)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="inertia_enabled" valueReference="52" description="Vary inertias and mass in time as eq. 38 (read as percent of the nominal values)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha1" valueReference="53" description="Ixx(t) = Ixx*(1 + alpha1/100*sin(inertia_omega*t))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="%" min="-99.0" max="99.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha2" valueReference="54" description="Iyy(t) = Iyy*(1 + alpha2/100*sin(inertia_omega*t))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="%" min="-99.0" max="99.0" start="5.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha3" valueReference="55" description="Izz(t) = Izz*(1 + alpha3/100*sin(inertia_omega*t))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="%" min="-99.0" max="99.0" start="3.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha4" valueReference="56" description="m(t) = m*(1 + alpha4/100*sin(inertia_omega*t))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="%" min="-99.0" max="99.0" start="7.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="inertia_omega" valueReference="57" description="Angular frequency of the inertia variation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_step" valueReference="58" description="Largest internal RK4 step; each communication step is cut into equal sub-steps no longer than this" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-7" max="1.0" start="0.0001"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies="5"/>
+      <Unknown index="18" dependencies="6"/>
+      <Unknown index="19" dependencies="7"/>
+      <Unknown index="20" dependencies="8"/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

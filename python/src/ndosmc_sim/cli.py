@@ -1,0 +1,193 @@
+"""Command line interface: ``ndosmc {paper,simulate,ssp,validate}``."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from ndosmc_sim import __version__, paths
+
+
+def _add_fmu_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--plant", type=Path, default=None, help="plant FMU (default dist/)")
+    p.add_argument("--controller", type=Path, default=None, help="controller FMU (default dist/)")
+
+
+def _add_run_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--step", type=float, default=1e-3, help="communication step [s]")
+    p.add_argument("--stop", type=float, default=20.0, help="stop time [s]")
+    p.add_argument(
+        "--order",
+        choices=("gauss-seidel", "jacobi"),
+        default="gauss-seidel",
+        help="master order (default gauss-seidel)",
+    )
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def _cmd_paper(args: argparse.Namespace) -> int:
+    from ndosmc_sim.paper import run_paper
+
+    report = run_paper(
+        args.out,
+        step=args.step,
+        stop=args.stop,
+        order=args.order,
+        plant_fmu=args.plant,
+        controller_fmu=args.controller,
+        progress=False if args.no_progress else None,
+    )
+    for f in report.files:
+        print(f)
+    print()
+    print((report.out_dir / "metrics.md").read_text(encoding="utf-8").split("## phi")[0])
+    return 0
+
+
+def _cmd_simulate(args: argparse.Namespace) -> int:
+    from ndosmc_sim.fmu import parse_assignments
+    from ndosmc_sim.master import simulate_closed_loop
+    from ndosmc_sim.metrics import run_metrics
+    from ndosmc_sim.presets import preset
+
+    ctrl = preset(args.preset, args.mode)
+    ctrl.update(parse_assignments(args.controller_param))
+    record = None
+    if args.record:
+        record = [n.strip() for item in args.record for n in item.split(",") if n.strip()]
+    res = simulate_closed_loop(
+        args.plant,
+        args.controller,
+        step=args.step,
+        stop=args.stop,
+        order=args.order,
+        plant_params=parse_assignments(args.plant_param),
+        controller_params=ctrl,
+        record=record,
+        progress=False if args.no_progress else None,
+    )
+    if args.csv:
+        print(f"wrote {res.to_csv(args.csv)}")
+    if args.metrics or not args.csv:
+        ms = run_metrics(res, injection_time=args.injection_time)
+        print(
+            f"{'channel':8} {'overshoot':>11} {'recovery[s]':>12} {'steady err':>11} "
+            f"{'IAE':>10} {'RMS err':>10} {'chatter':>10} {'RMS d-dhat':>11}"
+        )
+        for ch, m in ms.items():
+            rec = f"{m.recovery_time:.4f}" + ("" if m.recovered else "+")
+            print(
+                f"{ch:8} {m.overshoot:11.3e} {rec:>12} {m.steady_state_error:11.3e} "
+                f"{m.iae:10.3e} {m.rms_error:10.3e} {(m.chattering or 0):10.3e} "
+                f"{(m.rms_observer_error or 0):11.3e}"
+            )
+    return 0
+
+
+def _cmd_ssp(args: argparse.Namespace) -> int:
+    from ndosmc_sim.ssp import run_ssp_fmpy, run_ssp_libcosim, write_ssp
+
+    kwargs = {}
+    if args.connected_only:
+        kwargs = {"extra_plant_outputs": (), "extra_controller_outputs": ()}
+    out = write_ssp(
+        args.out, plant_fmu=args.plant, controller_fmu=args.controller, stop=args.stop, **kwargs
+    )
+    print(f"wrote {out}")
+    runners = {"fmpy": run_ssp_fmpy, "libcosim": run_ssp_libcosim}
+    chosen = list(runners) if args.run == "both" else ([] if args.run == "none" else [args.run])
+    for name in chosen:
+        res = runners[name](out, step=args.step)
+        print(f"{name}: {len(res)} samples, t = {res.time[0]:g}..{res.time[-1]:g} s")
+        if args.csv_dir:
+            print(f"wrote {res.to_csv(Path(args.csv_dir) / f'ssp_{name}.csv')}")
+    return 0
+
+
+def _cmd_validate(args: argparse.Namespace) -> int:
+    from ndosmc_sim.validate import check_fmutool, validate_fmpy
+
+    fmus = args.fmu or [paths.plant_fmu(), paths.controller_fmu()]
+    failed = False
+    for fmu in fmus:
+        if not Path(fmu).is_file():
+            print(f"{fmu}: missing (build it first)")
+            failed = True
+            continue
+        checks = []
+        if args.tool in ("fmpy", "all"):
+            checks.append(validate_fmpy(fmu))
+        if args.tool in ("fmutool", "all"):
+            checks.append(check_fmutool(fmu))
+        for report in checks:
+            print(report.summary())
+            failed |= not report.ok
+    return 1 if failed else 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``ndosmc``."""
+    parser = argparse.ArgumentParser(
+        prog="ndosmc", description="NDOSMC quadrotor FMUs: paper reproduction and tooling"
+    )
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("paper", help="run the paper scenario (Figs 4-11, Table 2)")
+    p.add_argument("--out", type=Path, default=Path("out"), help="output directory")
+    _add_run_args(p)
+    _add_fmu_args(p)
+    p.set_defaults(func=_cmd_paper)
+
+    p = sub.add_parser("simulate", help="run the closed loop once")
+    _add_run_args(p)
+    _add_fmu_args(p)
+    p.add_argument("--mode", type=int, choices=(0, 1, 2), default=None, help="controller mode")
+    p.add_argument("--preset", choices=("default", "paper"), default="default")
+    p.add_argument(
+        "-p", "--plant-param", action="append", metavar="NAME=VALUE", help="plant start value"
+    )
+    p.add_argument(
+        "-c",
+        "--controller-param",
+        action="append",
+        metavar="NAME=VALUE",
+        help="controller start value",
+    )
+    p.add_argument("--record", action="append", metavar="NAMES", help="comma-separated names")
+    p.add_argument("--csv", type=Path, default=None, help="write the result as CSV")
+    p.add_argument("--metrics", action="store_true", help="print the metrics")
+    p.add_argument("--injection-time", type=float, default=6.0)
+    p.set_defaults(func=_cmd_simulate)
+
+    p = sub.add_parser("ssp", help="write dist/QuadrotorNDOSMC.ssp (and optionally run it)")
+    p.add_argument("--out", type=Path, default=None, help="SSP path (default dist/)")
+    p.add_argument("--stop", type=float, default=20.0, help="DefaultExperiment stop time")
+    p.add_argument("--step", type=float, default=1e-3, help="step of the optional runs")
+    p.add_argument("--run", choices=("none", "fmpy", "libcosim", "both"), default="none")
+    p.add_argument("--csv-dir", type=Path, default=None, help="write run results here")
+    p.add_argument("--connected-only", action="store_true", help="list only connected variables")
+    _add_fmu_args(p)
+    p.set_defaults(func=_cmd_ssp)
+
+    p = sub.add_parser("validate", help="fmpy validate_fmu and fmutool -check")
+    p.add_argument("fmu", nargs="*", type=Path, help="FMUs (default: both in dist/)")
+    p.add_argument("--tool", choices=("fmpy", "fmutool", "all"), default="all")
+    p.set_defaults(func=_cmd_validate)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``ndosmc`` console script."""
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args))
+    except FileNotFoundError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,285 @@
+"""SSP 1.0 packaging of the closed loop and two SSP runners (fmpy and libcosim).
+
+``dist/QuadrotorNDOSMC.ssp`` is a zip holding ``SystemStructure.ssd`` and the two FMUs under
+``resources/``. Connections go by name: plant ``phi..dz`` -> controller ``phi..dz`` and
+controller ``U1..U4`` -> plant ``U1..U4``.
+
+Pitfall (shared/MODEL.md): fmpy 0.3.32's ``simulate_ssp`` wires every *input* connector that
+has no connection to the source of the previously resolved connection. The SSD therefore
+lists as input connectors only the connected inputs. Unconnected *outputs* are harmless to
+both runners (fmpy only resolves inputs; it records every connector), so a few extra outputs
+(disturbances, estimates, references) are listed to be recorded by ``simulate_ssp``;
+pass ``extra_outputs=()`` to list only the connected variables.
+
+Both runners are Jacobi masters (see :mod:`ndosmc_sim.master`).
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+import zipfile
+from collections.abc import Sequence
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from ndosmc_sim import paths
+from ndosmc_sim.fmu import CONTROL_NAMES, MEASUREMENT_NAMES, FmuInfo, fmu_info
+from ndosmc_sim.master import CoSimResult
+
+SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
+SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
+SYSTEM_NAME = "QuadrotorNDOSMC"
+PLANT = "plant"
+CONTROLLER = "controller"
+FMU_MIME = "application/x-fmu-sharedlibrary"
+
+DEFAULT_EXTRA_PLANT_OUTPUTS: tuple[str, ...] = ("d1", "d2", "d3", "d4")
+DEFAULT_EXTRA_CONTROLLER_OUTPUTS: tuple[str, ...] = (
+    "d_hat1",
+    "d_hat2",
+    "d_hat3",
+    "d_hat4",
+    "phi_ref",
+    "theta_ref",
+    "psi_ref",
+    "z_ref",
+)
+
+
+def connections() -> list[tuple[str, str, str, str]]:
+    """``(startElement, startConnector, endElement, endConnector)`` of the closed loop."""
+    out = [(PLANT, n, CONTROLLER, n) for n in MEASUREMENT_NAMES]
+    out += [(CONTROLLER, n, PLANT, n) for n in CONTROL_NAMES]
+    return out
+
+
+def _connector(name: str, kind: str) -> str:
+    return (
+        f'          <ssd:Connector name={quoteattr(name)} kind="{kind}"><ssc:Real/></ssd:Connector>'
+    )
+
+
+def build_ssd(
+    plant: FmuInfo,
+    controller: FmuInfo,
+    *,
+    start: float = 0.0,
+    stop: float = 20.0,
+    extra_plant_outputs: Sequence[str] = DEFAULT_EXTRA_PLANT_OUTPUTS,
+    extra_controller_outputs: Sequence[str] = DEFAULT_EXTRA_CONTROLLER_OUTPUTS,
+) -> str:
+    """The text of ``SystemStructure.ssd``."""
+    comps = {
+        PLANT: (plant, f"resources/{paths.PLANT_FMU_NAME}", list(extra_plant_outputs)),
+        CONTROLLER: (
+            controller,
+            f"resources/{paths.CONTROLLER_FMU_NAME}",
+            list(extra_controller_outputs),
+        ),
+    }
+    conns = connections()
+    lines = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        f'<ssd:SystemStructureDescription xmlns:ssc="{SSC_NS}" xmlns:ssd="{SSD_NS}" '
+        f'version="1.0" name="{SYSTEM_NAME}">',
+        f'  <ssd:System name="{SYSTEM_NAME}" description="NDOSMC closed loop: quadrotor plant '
+        'and nonlinear disturbance observer based sliding mode controller">',
+        "    <ssd:Elements>",
+    ]
+    for comp, (info, source, extras) in comps.items():
+        inputs = [c[3] for c in conns if c[2] == comp]
+        outputs = [c[1] for c in conns if c[0] == comp]
+        outputs += [
+            n
+            for n in extras
+            if n not in outputs
+            and n in info.variables
+            and info.variables[n].causality == "output"
+            and info.variables[n].type == "Real"
+        ]
+        for n in inputs + outputs:
+            info.variable(n)  # fails with a clear message if the FMU lacks it
+        lines.append(f'      <ssd:Component name="{comp}" type="{FMU_MIME}" source="{source}">')
+        lines.append("        <ssd:Connectors>")
+        lines += [_connector(n, "input") for n in inputs]
+        lines += [_connector(n, "output") for n in outputs]
+        lines.append("        </ssd:Connectors>")
+        lines.append("      </ssd:Component>")
+    lines.append("    </ssd:Elements>")
+    lines.append("    <ssd:Connections>")
+    lines += [
+        f'      <ssd:Connection startElement="{a}" startConnector="{b}" '
+        f'endElement="{c}" endConnector="{d}"/>'
+        for a, b, c, d in conns
+    ]
+    lines += [
+        "    </ssd:Connections>",
+        "  </ssd:System>",
+        f'  <ssd:DefaultExperiment startTime="{start:g}" stopTime="{stop:g}"/>',
+        "</ssd:SystemStructureDescription>",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def write_ssp(
+    path: str | Path | None = None,
+    *,
+    plant_fmu: str | Path | None = None,
+    controller_fmu: str | Path | None = None,
+    start: float = 0.0,
+    stop: float = 20.0,
+    extra_plant_outputs: Sequence[str] = DEFAULT_EXTRA_PLANT_OUTPUTS,
+    extra_controller_outputs: Sequence[str] = DEFAULT_EXTRA_CONTROLLER_OUTPUTS,
+) -> Path:
+    """Write the SSP zip (default ``dist/QuadrotorNDOSMC.ssp``) and return its path."""
+    plant_path = paths.require(Path(plant_fmu or paths.plant_fmu()), "plant FMU")
+    ctrl_path = paths.require(Path(controller_fmu or paths.controller_fmu()), "controller FMU")
+    ssd = build_ssd(
+        fmu_info(plant_path),
+        fmu_info(ctrl_path),
+        start=start,
+        stop=stop,
+        extra_plant_outputs=extra_plant_outputs,
+        extra_controller_outputs=extra_controller_outputs,
+    )
+    out = Path(path or paths.ssp_file())
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_suffix(out.suffix + ".tmp")
+    with zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+        zf.writestr("SystemStructure.ssd", ssd)
+        zf.write(plant_path, f"resources/{paths.PLANT_FMU_NAME}")
+        zf.write(ctrl_path, f"resources/{paths.CONTROLLER_FMU_NAME}")
+    tmp.replace(out)
+    return out
+
+
+def read_default_experiment(path: str | Path) -> tuple[float, float]:
+    """``(startTime, stopTime)`` of the SSD's DefaultExperiment (defaults 0, 20)."""
+    from lxml import etree
+
+    with zipfile.ZipFile(path) as zf, zf.open("SystemStructure.ssd") as fh:
+        root = etree.parse(fh).getroot()
+    de = root.find(f"{{{SSD_NS}}}DefaultExperiment")
+    if de is None:
+        return 0.0, 20.0
+    return float(de.get("startTime", 0.0)), float(de.get("stopTime", 20.0))
+
+
+def run_ssp_fmpy(
+    path: str | Path | None = None,
+    step: float = 1e-3,
+    stop: float | None = None,
+    start: float | None = None,
+) -> CoSimResult:
+    """Simulate the SSP with ``fmpy.ssp.simulate_ssp``.
+
+    fmpy labels each row with the time at the *start* of the step but stores the values
+    after it; the returned ``time`` is corrected to ``label + step`` (the first sample is
+    therefore ``start + step``). Columns are the output connectors, by bare name.
+    """
+    from fmpy.ssp.simulation import simulate_ssp
+
+    path = Path(path or paths.ssp_file())
+    de_start, de_stop = read_default_experiment(path)
+    start = de_start if start is None else start
+    stop = de_stop if stop is None else stop
+    raw = simulate_ssp(str(path), start_time=start, stop_time=stop, step_size=step)
+    names, cols = [], []
+    for field in raw.dtype.names:
+        if field == "time":
+            continue
+        comp, _, name = field.rpartition(".")
+        if (
+            (comp == PLANT and name in MEASUREMENT_NAMES + DEFAULT_EXTRA_PLANT_OUTPUTS)
+            or (comp == CONTROLLER and name not in MEASUREMENT_NAMES)
+        ) and name not in names:
+            names.append(name)
+            cols.append(np.asarray(raw[field], dtype=float))
+    time = np.asarray(raw["time"], dtype=float) + step
+    meta = {"runner": "fmpy.ssp.simulate_ssp", "ssp": str(path), "step": step, "order": "jacobi"}
+    return CoSimResult(time, np.column_stack(cols), names, meta)
+
+
+def run_ssp_libcosim(
+    path: str | Path | None = None,
+    step: float = 1e-3,
+    stop: float | None = None,
+    record: Sequence[str] | None = None,
+    log_level: str = "warning",
+) -> CoSimResult:
+    """Simulate the SSP with libcosim (libcosimpy ``CosimExecution.from_ssp_file``).
+
+    libcosim's fixed-step algorithm is Jacobi; time is integer nanoseconds, so the
+    communication points are exact multiples of ``step``. Recorded (last-value observer,
+    after every step, so the first sample is at ``start + step``): all Real outputs of both
+    FMUs, or ``record``. ``log_level`` is libcosim's console log level (trace ... fatal).
+    The SSP is unpacked to a temporary directory and the ``.ssd`` is
+    loaded from there.
+    """
+    from libcosimpy.CosimEnums import CosimVariableCausality, CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel[log_level.upper()])
+
+    path = Path(path or paths.ssp_file())
+    start, de_stop = read_default_experiment(path)
+    stop = de_stop if stop is None else stop
+    step_ns = round(step * 1e9)
+    n_steps = round((stop - start) * 1e9 / step_ns)
+    tmp = Path(tempfile.mkdtemp(prefix="ndosmc-ssp-"))
+    try:
+        with zipfile.ZipFile(path) as zf:
+            zf.extractall(tmp)
+        execution = CosimExecution.from_ssp_file(str(tmp / "SystemStructure.ssd"), step_ns)
+        observer = CosimObserver.create_last_value()
+        if not execution.add_observer(observer):
+            raise RuntimeError("libcosim: could not add the observer")
+        index = {info.name.decode(): info.index for info in execution.slave_infos()}
+        plan: list[tuple[int, list[int], list[str]]] = []
+        seen: set[str] = set()
+        for comp in (PLANT, CONTROLLER):
+            slave = index[comp]
+            vrs, names = [], []
+            for var in execution.slave_variables(slave):
+                name = var.name.decode()
+                if var.type != CosimVariableType.REAL.value or name in seen:
+                    continue
+                is_output = var.causality == CosimVariableCausality.OUTPUT.value
+                if (record is None and is_output) or (record is not None and name in record):
+                    vrs.append(int(var.reference))
+                    names.append(name)
+                    seen.add(name)
+            plan.append((slave, vrs, names))
+        columns = [n for _, _, names in plan for n in names]
+        if record is not None:
+            missing = [n for n in record if n not in columns]
+            if missing:
+                raise KeyError(f"libcosim: no Real variable(s) {missing}")
+        data = np.empty((n_steps, len(columns)))
+        time = start + np.arange(1, n_steps + 1) * (step_ns * 1e-9)
+        for k in range(n_steps):
+            if not execution.step():
+                raise RuntimeError(f"libcosim step {k} failed: {execution.status()}")
+            col = 0
+            for slave, vrs, _ in plan:
+                vals = observer.last_real_values(slave, vrs)
+                data[k, col : col + len(vrs)] = vals
+                col += len(vrs)
+        status = execution.status()
+        meta = {
+            "runner": "libcosim",
+            "ssp": str(path),
+            "step": step,
+            "order": "jacobi",
+            "final_time_ns": int(status.current_time),
+        }
+        del observer, execution
+        return CoSimResult(time, data, columns, meta)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)

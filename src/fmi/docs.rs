@@ -1,0 +1,90 @@
+//! `documentation/index.html` of an FMU, written from its variable table.
+
+use std::fmt::Write as _;
+
+use super::spec::{BaseType, Causality, ModelInfo, Start, Variability};
+
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+fn start_text(start: Start) -> String {
+    match start {
+        Start::Real(Some(x)) => format!("{x:?}"),
+        Start::Integer(Some(x)) => x.to_string(),
+        Start::Boolean(Some(x)) => x.to_string(),
+        _ => "—".to_string(),
+    }
+}
+
+fn range_text(min: Option<f64>, max: Option<f64>) -> String {
+    match (min, max) {
+        (None, None) => String::new(),
+        (Some(a), None) => format!("≥ {a:?}"),
+        (None, Some(b)) => format!("≤ {b:?}"),
+        (Some(a), Some(b)) => format!("[{a:?}, {b:?}]"),
+    }
+}
+
+fn table(info: &ModelInfo, title: &str, causality: Causality, html: &mut String) {
+    let rows: Vec<_> = info
+        .variables
+        .iter()
+        .filter(|v| v.causality == causality)
+        .collect();
+    if rows.is_empty() {
+        return;
+    }
+    let _ = write!(
+        html,
+        "<h2>{title}</h2>\n<table>\n<tr><th>Name</th><th>Type</th><th>Unit</th><th>Start</th><th>Range</th><th>Variability</th><th>Description</th></tr>\n"
+    );
+    for v in rows {
+        let base = match v.base_type() {
+            BaseType::Real => "Real",
+            BaseType::Integer => "Integer",
+            BaseType::Boolean => "Boolean",
+        };
+        let variability = match v.variability {
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        };
+        let _ = writeln!(
+            html,
+            "<tr><td><code>{}</code></td><td>{base}</td><td>{}</td><td>{}</td><td>{}</td><td>{variability}</td><td>{}</td></tr>",
+            escape(v.name),
+            escape(v.unit.unwrap_or("")),
+            start_text(v.start),
+            range_text(v.min, v.max),
+            escape(v.description)
+        );
+    }
+    html.push_str("</table>\n");
+}
+
+/// The HTML page: the model's description, `notes_html` (equations and interpretation
+/// decisions, already HTML), and one table per causality with units, starts and ranges.
+pub fn index_html(info: &ModelInfo, guid: &str, notes_html: &str) -> String {
+    let mut html = String::new();
+    let _ = write!(
+        html,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{id}</title>\n<style>body{{font-family:sans-serif;max-width:60em;margin:2em auto;line-height:1.4}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:.2em .5em;text-align:left;vertical-align:top}}code,pre{{background:#f4f4f4}}</style>\n</head>\n<body>\n<h1>{id}</h1>\n<p>{desc}</p>\n<p>FMI 2.0 Co-Simulation, GUID <code>{guid}</code>. Default experiment: {start} s to {stop} s, communication step {step} s.</p>\n",
+        id = escape(info.identifier),
+        desc = escape(info.description),
+        guid = escape(guid),
+        start = info.default_experiment.0,
+        stop = info.default_experiment.1,
+        step = info.default_experiment.2,
+    );
+    html.push_str(notes_html);
+    table(info, "Inputs", Causality::Input, &mut html);
+    table(info, "Outputs", Causality::Output, &mut html);
+    table(info, "Parameters", Causality::Parameter, &mut html);
+    html.push_str("</body>\n</html>\n");
+    html
+}

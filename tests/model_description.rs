@@ -1,0 +1,126 @@
+//! The model descriptions: the committed copies under `modelDescription/` are the ones
+//! `build.rs` generates from the variable tables, and they parse with an independent FMI 2.0
+//! reader (fmi-schema) into exactly the variables of the tables.
+
+use fmi_schema::fmi2::{Causality, Fmi2ModelDescription, ScalarVariableElement};
+use ndosmc::fmi::model::Model;
+use ndosmc::fmi::spec::{self, ModelInfo, Start};
+use ndosmc::models;
+
+fn cases() -> Vec<(&'static ModelInfo, &'static str, &'static str)> {
+    vec![(
+        models::QuadrotorFmu::INFO,
+        models::QuadrotorFmu::GUID,
+        models::QUADROTOR_MODEL_DESCRIPTION,
+    )]
+}
+
+#[test]
+fn committed_model_descriptions_are_current() {
+    for (info, _, generated) in cases() {
+        let path = format!(
+            "{}/modelDescription/{}.xml",
+            env!("CARGO_MANIFEST_DIR"),
+            info.identifier
+        );
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            committed == generated,
+            "{path} is out of date with the variable table; refresh it with \
+             `cargo run --bin fmu-pack -- --model-descriptions modelDescription`"
+        );
+    }
+}
+
+#[test]
+fn model_descriptions_parse_into_the_tables() {
+    for (info, guid, xml) in cases() {
+        let md: Fmi2ModelDescription = xml.parse().expect("fmi-schema parses the XML");
+        assert_eq!(md.fmi_version, "2.0");
+        assert_eq!(md.guid, guid);
+        assert_eq!(md.model_name, info.identifier);
+        let cs = md.co_simulation.as_ref().expect("CoSimulation element");
+        assert_eq!(cs.model_identifier, info.identifier);
+        assert_eq!(cs.can_handle_variable_communication_step_size, Some(true));
+        assert_eq!(cs.can_get_and_set_fmu_state, Some(true));
+        assert_eq!(cs.can_serialize_fmu_state, Some(true));
+        assert_eq!(cs.can_not_use_memory_management_functions, Some(true));
+        let experiment = md.default_experiment.as_ref().expect("DefaultExperiment");
+        assert_eq!(experiment.stop_time, Some(info.default_experiment.1));
+        assert_eq!(experiment.step_size, Some(info.default_experiment.2));
+        let categories: Vec<&str> = md
+            .log_categories
+            .as_ref()
+            .map(|c| c.categories.iter().map(|c| c.name.as_str()).collect())
+            .unwrap_or_default();
+        for required in ["logStatusError", "logStatusWarning", "logEvents", "logAll"] {
+            assert!(categories.contains(&required), "{required}");
+        }
+        assert_eq!(md.model_variables.variables.len(), info.variables.len());
+        for (parsed, row) in md.model_variables.variables.iter().zip(info.variables) {
+            assert_eq!(parsed.name, row.name);
+            assert_eq!(parsed.value_reference, row.vr);
+            assert_eq!(parsed.description.as_deref(), Some(row.description));
+            let causality = match row.causality {
+                spec::Causality::Parameter => Causality::Parameter,
+                spec::Causality::Input => Causality::Input,
+                spec::Causality::Output => Causality::Output,
+                spec::Causality::Local => Causality::Local,
+            };
+            assert_eq!(parsed.causality, causality, "{}", row.name);
+            match (&parsed.elem, row.start) {
+                (ScalarVariableElement::Real(real), Start::Real(start)) => {
+                    assert_eq!(real.start, start, "{}", row.name)
+                }
+                (ScalarVariableElement::Integer(int), Start::Integer(start)) => {
+                    assert_eq!(int.start, start, "{}", row.name)
+                }
+                (ScalarVariableElement::Boolean(b), Start::Boolean(start)) => {
+                    assert_eq!(b.start, start, "{}", row.name)
+                }
+                (elem, start) => panic!("{}: {elem:?} vs {start:?}", row.name),
+            }
+        }
+        // Every output is listed in Outputs and InitialUnknowns, by 1-based index.
+        let outputs: Vec<u32> = info
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == spec::Causality::Output)
+            .map(|(i, _)| i as u32 + 1)
+            .collect();
+        let listed: Vec<u32> = md
+            .model_structure
+            .outputs
+            .unknowns
+            .iter()
+            .map(|u| u.index)
+            .collect();
+        assert_eq!(listed, outputs);
+        let initial: Vec<u32> = md
+            .model_structure
+            .initial_unknowns
+            .unknowns
+            .iter()
+            .map(|u| u.index)
+            .collect();
+        assert_eq!(initial, outputs);
+    }
+}
+
+#[test]
+fn plant_outputs_have_no_direct_feedthrough_except_the_external_disturbances() {
+    let xml = models::QUADROTOR_MODEL_DESCRIPTION;
+    for name in ["phi", "dphi", "theta", "dtheta", "psi", "dpsi", "z", "dz"] {
+        let index = models::QuadrotorFmu::INFO
+            .variables
+            .iter()
+            .position(|v| v.name == name)
+            .unwrap()
+            + 1;
+        assert!(
+            xml.contains(&format!("<Unknown index=\"{index}\" dependencies=\"\"/>")),
+            "{name} must be declared with an empty dependency list"
+        );
+    }
+}
