@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Everything the project needs, from a fresh Debian machine with Rust and Python 3:
+#   1. Debian packages (libclang-dev for fmi-sys's bindgen; python3-venv) when missing;
+#   2. both FMUs built in release mode and packaged into dist/;
+#   3. the Python virtual environment .venv with every dependency pinned.
+# Idempotent and quick when nothing changed.
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+
+need_packages=()
+dpkg -s libclang-dev >/dev/null 2>&1 || need_packages+=(libclang-dev)
+python3 -c 'import ensurepip, venv' >/dev/null 2>&1 || need_packages+=(python3-venv)
+if ((${#need_packages[@]})); then
+    echo "setup: installing Debian packages: ${need_packages[*]}"
+    sudo_cmd=()
+    [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+    "${sudo_cmd[@]}" apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq "${need_packages[@]}"
+fi
+
+command -v cargo >/dev/null || { echo "setup: cargo not found (install Rust with rustup)" >&2; exit 1; }
+
+echo "setup: building the FMUs (release)"
+cargo build --release --workspace --locked
+cargo run --release --locked --bin fmu-pack -- --out "$root/dist"
+
+bash "$root/scripts/python-env.sh"
