@@ -1,2 +1,304 @@
 //! Closed-loop simulation of plant and controller in plain Rust, with the same sampling
-//! scheme as a co-simulation master.
+//! scheme as a co-simulation master: a fixed communication step, the controller output
+//! held over each step, and the two coupling orders met in practice.
+
+use crate::control::{ControlError, ControllerConfig, NdoSmc};
+use crate::physics::{N_CHANNELS, Plant, State, position_index};
+
+/// In which order the master exchanges values at a communication point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CouplingOrder {
+    /// Set the new measurement `y(t_k)`, then read `U(t_k)` (OMSimulator, a plain loop).
+    GaussSeidel,
+    /// Read `U(t_k)` before setting `y(t_k)`, so the controller sees each sample one step
+    /// late (libcosim, ECOS, `fmpy.ssp.simulate_ssp`).
+    Jacobi,
+}
+
+/// One closed-loop run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Scenario {
+    /// The plant with its disturbance and inertia variation.
+    pub plant: Plant,
+    /// The controller.
+    pub controller: ControllerConfig,
+    /// Initial plant state.
+    pub x0: State,
+    /// Start time [s].
+    pub t0: f64,
+    /// Length of the run [s].
+    pub duration: f64,
+    /// Communication step [s].
+    pub step: f64,
+    /// Coupling order of the master.
+    pub order: CouplingOrder,
+}
+
+impl Default for Scenario {
+    /// The paper's section 4: zero initial state, its reference, the disturbance jump at
+    /// 6 s, the inertia variation, 20 s; default controller, 1 ms step, Gauss-Seidel.
+    fn default() -> Self {
+        Self {
+            plant: Plant::default(),
+            controller: ControllerConfig::default(),
+            x0: State::zeros(),
+            t0: 0.0,
+            duration: 20.0,
+            step: 1e-3,
+            order: CouplingOrder::GaussSeidel,
+        }
+    }
+}
+
+/// The signals at one communication point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Record {
+    /// Time [s].
+    pub t: f64,
+    /// Plant state.
+    pub state: State,
+    /// Reference positions in use.
+    pub reference: [f64; 4],
+    /// Input applied over `[t, t + step]` (at the last point: the output, not applied).
+    pub u: [f64; 4],
+    /// Mismatched disturbance applied by the plant at `t`.
+    pub d: [f64; 4],
+    /// Disturbance estimate in use.
+    pub d_hat: [f64; 4],
+}
+
+impl Record {
+    /// Tracking error `p - ref` per channel.
+    pub fn error(&self) -> [f64; 4] {
+        std::array::from_fn(|i| self.state[position_index(i)] - self.reference[i])
+    }
+}
+
+/// Runs `scenario` and returns one record per communication point, `t0` to the end.
+pub fn simulate(scenario: &Scenario) -> Result<Vec<Record>, ControlError> {
+    if !(scenario.step.is_finite() && scenario.step > 0.0) {
+        return Err(ControlError::InvalidStep(scenario.step));
+    }
+    let steps = (scenario.duration / scenario.step).round();
+    if !(0.0..1e9).contains(&steps) {
+        return Err(ControlError::InvalidStep(scenario.duration));
+    }
+    let steps = steps as usize;
+    let plant = &scenario.plant;
+    let mut controller = NdoSmc::new(scenario.controller)?;
+    controller.initialize(scenario.t0, &scenario.x0)?;
+    let mut x = scenario.x0;
+    let mut records = Vec::with_capacity(steps + 1);
+    let no_external = [0.0; 4];
+    for k in 0..=steps {
+        let t = scenario.t0 + k as f64 * scenario.step;
+        let output = match scenario.order {
+            CouplingOrder::GaussSeidel => {
+                controller.set_measurement(&x);
+                controller.output(t)?
+            }
+            CouplingOrder::Jacobi => {
+                let output = controller.output(t)?;
+                controller.set_measurement(&x);
+                output
+            }
+        };
+        records.push(Record {
+            t,
+            state: x,
+            reference: output.reference.value,
+            u: output.u,
+            d: plant.mismatched_at(t, &no_external),
+            d_hat: output.d_hat,
+        });
+        if k == steps {
+            break;
+        }
+        x = plant.advance(&x, t, scenario.step, &output.u, &no_external);
+        if !x.iter().all(|v| v.is_finite()) {
+            return Err(ControlError::NonFinite("plant state"));
+        }
+        controller.advance(t, scenario.step)?;
+    }
+    Ok(records)
+}
+
+/// Threshold of the recovery time [rad or m].
+pub const RECOVERY_THRESHOLD: f64 = 1e-3;
+
+/// Performance of one channel (MODEL.md "Metric definitions").
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ChannelMetrics {
+    /// Max `|error|` over the last `steady_window` seconds.
+    pub steady_state_error: f64,
+    /// Last time at or after the onset with `|error| > 1e-3`, minus the onset (0 if none).
+    pub recovery_time: f64,
+    /// Peak `|error|` at or after the onset (MODEL.md's "overshoot").
+    pub peak_after_onset: f64,
+    /// Integral of `|error|` from the onset on.
+    pub iae: f64,
+    /// RMS error from the onset on.
+    pub rms_error: f64,
+    /// Total variation of the input per second from the onset on (chattering).
+    pub chattering: f64,
+    /// RMS of `d - d_hat` from the onset on.
+    pub rms_observer_error: f64,
+}
+
+/// The metrics of each channel of `records` for an injection at `onset` and a steady
+/// window of `steady_window` seconds at the end.
+pub fn metrics(records: &[Record], onset: f64, steady_window: f64) -> [ChannelMetrics; 4] {
+    let mut out = [ChannelMetrics::default(); 4];
+    let (Some(first), Some(last)) = (records.first(), records.last()) else {
+        return out;
+    };
+    let step = if records.len() > 1 {
+        (last.t - first.t) / (records.len() - 1) as f64
+    } else {
+        0.0
+    };
+    // Half a step of slack so that a point computed as t0 + k*step counts as "at" a time.
+    let steady_from = last.t - steady_window - 0.5 * step;
+    let after = |r: &&Record| r.t >= onset - 0.5 * step;
+    for (i, m) in out.iter_mut().enumerate().take(N_CHANNELS) {
+        let mut count = 0usize;
+        let mut sum_sq = 0.0;
+        let mut sum_obs_sq = 0.0;
+        let mut previous_u: Option<f64> = None;
+        let mut variation = 0.0;
+        for r in records.iter().filter(after) {
+            let e = r.error()[i].abs();
+            m.peak_after_onset = m.peak_after_onset.max(e);
+            if e > RECOVERY_THRESHOLD {
+                m.recovery_time = (r.t - onset).max(0.0);
+            }
+            m.iae += e * step;
+            sum_sq += e * e;
+            sum_obs_sq += (r.d[i] - r.d_hat[i]).powi(2);
+            count += 1;
+            if let Some(u) = previous_u {
+                variation += (r.u[i] - u).abs();
+            }
+            previous_u = Some(r.u[i]);
+        }
+        if count > 0 {
+            m.rms_error = (sum_sq / count as f64).sqrt();
+            m.rms_observer_error = (sum_obs_sq / count as f64).sqrt();
+            let span = (last.t - onset).max(step);
+            m.chattering = variation / span;
+        }
+        m.steady_state_error = records
+            .iter()
+            .filter(|r| r.t >= steady_from)
+            .map(|r| r.error()[i].abs())
+            .fold(0.0, f64::max);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::Mode;
+
+    fn run(controller: ControllerConfig, order: CouplingOrder) -> [ChannelMetrics; 4] {
+        let scenario = Scenario {
+            controller,
+            order,
+            ..Scenario::default()
+        };
+        let records = simulate(&scenario).unwrap();
+        metrics(&records, scenario.plant.disturbance.onset, 5.0)
+    }
+
+    #[test]
+    #[ignore = "timing"]
+    fn time_one_run() {
+        for max_step in [1e-4, 1e-3] {
+            let start = std::time::Instant::now();
+            let mut scenario = Scenario::default();
+            scenario.plant.max_step = max_step;
+            let records = simulate(&scenario).unwrap();
+            let m = metrics(&records, 6.0, 5.0);
+            println!(
+                "max_step {max_step}: {:?} sse {:?}",
+                start.elapsed(),
+                m.map(|c| c.steady_state_error)
+            );
+        }
+    }
+
+    #[test]
+    #[ignore = "timing"]
+    fn time_parts() {
+        let plant = Plant {
+            max_step: 1e-3,
+            ..Plant::default()
+        };
+        let start = std::time::Instant::now();
+        let mut x = State::zeros();
+        for k in 0..20000 {
+            x = plant.advance(
+                &x,
+                k as f64 * 1e-3,
+                1e-3,
+                &[0.0, 0.0, 0.0, 1.7658],
+                &[0.0; 4],
+            );
+        }
+        println!("plant {:?} {}", start.elapsed(), x[6]);
+        let mut c = NdoSmc::new(ControllerConfig::default()).unwrap();
+        c.initialize(0.0, &State::zeros()).unwrap();
+        let start = std::time::Instant::now();
+        for k in 0..20000 {
+            let t = k as f64 * 1e-3;
+            let mut y = State::zeros();
+            y[6] = 1e-6 * k as f64;
+            c.set_measurement(&y);
+            c.output(t).unwrap();
+            c.advance(t, 1e-3).unwrap();
+        }
+        println!("controller {:?}", start.elapsed());
+    }
+
+    #[test]
+    #[ignore = "prints the metrics table; run with --ignored --nocapture"]
+    fn print_metrics_table() {
+        let cases = [
+            ("default", ControllerConfig::default()),
+            ("paper", ControllerConfig::paper()),
+            (
+                "default, traditional SMC",
+                ControllerConfig {
+                    mode: Mode::TraditionalSmc,
+                    ..ControllerConfig::default()
+                },
+            ),
+            (
+                "default, gain-scheduled SMC",
+                ControllerConfig {
+                    mode: Mode::GainScheduledSmc,
+                    ..ControllerConfig::default()
+                },
+            ),
+        ];
+        for (name, config) in cases {
+            for order in [CouplingOrder::GaussSeidel, CouplingOrder::Jacobi] {
+                let m = run(config, order);
+                println!("{name} {order:?}");
+                for (ch, c) in ["phi", "theta", "psi", "z"].iter().zip(m) {
+                    println!(
+                        "  {ch:5} sse {:.3e} rec {:.4} peak {:.3e} iae {:.3e} rms {:.3e} tv/s {:.3e} obs {:.3e}",
+                        c.steady_state_error,
+                        c.recovery_time,
+                        c.peak_after_onset,
+                        c.iae,
+                        c.rms_error,
+                        c.chattering,
+                        c.rms_observer_error
+                    );
+                }
+            }
+        }
+    }
+}

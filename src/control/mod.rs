@@ -1,1 +1,78 @@
 //! Control laws, free of any FFI.
+//!
+//! - [`reference`]: the paper's reference trajectories and the external-reference option;
+//! - [`smc`]: switching laws, the reaching-law SMC of eq. 13 and the gain scheduling `K(x)`;
+//! - [`nominal`]: the nominal model in closed loop with the nominal SMC;
+//! - [`observer`]: the disturbance observer of eq. 24-25, discretised without bias;
+//! - [`ndosmc`]: the complete controller [`NdoSmc`] with its [`ControllerConfig`].
+//!
+//! `docs/CONTROLLER.md` explains every design decision.
+
+pub mod ndosmc;
+pub mod nominal;
+pub mod observer;
+pub mod reference;
+mod serial;
+pub mod smc;
+
+pub use ndosmc::{ControlOutput, ControllerConfig, Mode, NdoSmc};
+pub use nominal::NominalModel;
+pub use observer::DisturbanceObserver;
+pub use reference::{Reference, ReferenceSample, paper_reference};
+pub use smc::{GainSchedule, SwitchingLaw, TrackingGains, UncertaintyBounds};
+
+use std::fmt;
+
+/// Why the controller could not produce a result.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ControlError {
+    /// A configuration value is out of range; names the parameter.
+    InvalidConfig(&'static str),
+    /// `|cos(phi)*cos(theta)|` is below [`smc::MIN_THRUST_PROJECTION`]: the thrust cannot be
+    /// inverted.
+    ThrustProjectionSingular {
+        /// The offending `cos(phi)*cos(theta)`.
+        projection: f64,
+    },
+    /// An input or a result is NaN or infinite; names which.
+    NonFinite(&'static str),
+    /// The requested time is not the controller's current time.
+    TimeMismatch {
+        /// The controller's current time [s].
+        controller: f64,
+        /// The time asked for [s].
+        requested: f64,
+    },
+    /// A step size that is not positive and finite.
+    InvalidStep(f64),
+    /// A serialized state that cannot be read back; names what is wrong.
+    CorruptState(&'static str),
+}
+
+impl fmt::Display for ControlError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::InvalidConfig(what) => write!(f, "invalid controller parameter: {what}"),
+            Self::ThrustProjectionSingular { projection } => {
+                write!(
+                    f,
+                    "thrust projection singular: cos(phi)*cos(theta) = {projection:e}"
+                )
+            }
+            Self::NonFinite(what) => write!(f, "non-finite value in {what}"),
+            Self::TimeMismatch {
+                controller,
+                requested,
+            } => {
+                write!(
+                    f,
+                    "time mismatch: controller is at t = {controller}, asked for t = {requested}"
+                )
+            }
+            Self::InvalidStep(h) => write!(f, "invalid step size {h}"),
+            Self::CorruptState(what) => write!(f, "corrupt serialized controller state: {what}"),
+        }
+    }
+}
+
+impl std::error::Error for ControlError {}

@@ -19,6 +19,16 @@ pub const N_CHANNELS: usize = 4;
 /// The plant state `[phi, dphi, theta, dtheta, psi, dpsi, z, dz]` (rad, rad/s, m, m/s).
 pub type State = SVector<f64, N_STATES>;
 
+/// The entries of `x` as a plain array (cheap element access, also in debug builds).
+pub fn as_array(x: &State) -> &[f64; N_STATES] {
+    &x.data.0[0]
+}
+
+/// A [`State`] from a plain array.
+pub fn from_array(values: [f64; N_STATES]) -> State {
+    State::from_array_storage(nalgebra::ArrayStorage([values]))
+}
+
 /// Index in [`State`] of the position-like state of `channel` (phi, theta, psi, z).
 pub const fn position_index(channel: usize) -> usize {
     2 * channel
@@ -90,6 +100,10 @@ impl Airframe {
 
     /// The drift `F_i(x)` of each rate row: roll, pitch, yaw, altitude.
     pub fn drift(&self, x: &State) -> [f64; 4] {
+        self.drift_of(as_array(x))
+    }
+
+    fn drift_of(&self, x: &[f64; N_STATES]) -> [f64; 4] {
         let [a1, a2, a3, a4, a5] = self.drift_coefficients();
         let (dphi, dtheta, dpsi) = (x[1], x[3], x[5]);
         [
@@ -102,8 +116,12 @@ impl Airframe {
 
     /// The input gain `B_i(x)` of each rate row: `b1, b2, b3, b4*cos(phi)*cos(theta)`.
     pub fn input_gain(&self, x: &State) -> [f64; 4] {
+        self.input_gain_of(as_array(x))
+    }
+
+    fn input_gain_of(&self, x: &[f64; N_STATES]) -> [f64; 4] {
         let [b1, b2, b3, b4] = self.input_coefficients();
-        [b1, b2, b3, b4 * thrust_projection(x)]
+        [b1, b2, b3, b4 * x[0].cos() * x[2].cos()]
     }
 
     /// The thrust that balances gravity in level flight, `m*g` [N].
@@ -137,20 +155,54 @@ impl Airframe {
 
 /// The vertical component `cos(phi)*cos(theta)` of the body thrust axis.
 pub fn thrust_projection(x: &State) -> f64 {
+    let x = as_array(x);
     x[0].cos() * x[2].cos()
 }
 
 /// dx/dt for input `u` [N], mismatched disturbance `d` (kinematic rows) and matched
 /// disturbance `dm` (rate rows).
 pub fn derivative(a: &Airframe, x: &State, u: &[f64; 4], d: &[f64; 4], dm: &[f64; 4]) -> State {
-    let drift = a.drift(x);
-    let gain = a.input_gain(x);
-    let mut dx = State::zeros();
+    from_array(derivative_of(a, as_array(x), u, d, dm))
+}
+
+/// [`derivative`] on plain arrays, for the integrators.
+pub fn derivative_of(
+    a: &Airframe,
+    x: &[f64; N_STATES],
+    u: &[f64; 4],
+    d: &[f64; 4],
+    dm: &[f64; 4],
+) -> [f64; N_STATES] {
+    let drift = a.drift_of(x);
+    let gain = a.input_gain_of(x);
+    let mut dx = [0.0; N_STATES];
     for channel in 0..N_CHANNELS {
         dx[position_index(channel)] = x[rate_index(channel)] + d[channel];
         dx[rate_index(channel)] = drift[channel] + gain[channel] * u[channel] + dm[channel];
     }
     dx
+}
+
+/// One classical RK4 step of `dx/dt = f(t, x)` over `[t_start, t_end]` on plain arrays;
+/// `f` may fail, and the first failure is returned.
+pub fn rk4_step<E>(
+    t_start: f64,
+    t_end: f64,
+    x: &[f64; N_STATES],
+    mut f: impl FnMut(f64, &[f64; N_STATES]) -> Result<[f64; N_STATES], E>,
+) -> Result<[f64; N_STATES], E> {
+    let h = t_end - t_start;
+    let t_mid = t_start + 0.5 * h;
+    let stage = |k: &[f64; N_STATES], scale: f64| -> [f64; N_STATES] {
+        std::array::from_fn(|i| x[i] + scale * k[i])
+    };
+    let k1 = f(t_start, x)?;
+    let k2 = f(t_mid, &stage(&k1, 0.5 * h))?;
+    let k3 = f(t_mid, &stage(&k2, 0.5 * h))?;
+    let k4 = f(t_end, &stage(&k3, h))?;
+    Ok(std::array::from_fn(|i| {
+        x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+    }))
 }
 
 #[cfg(test)]

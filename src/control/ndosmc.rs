@@ -1,0 +1,725 @@
+//! The complete controller: nominal model + nominal SMC, disturbance observer and the
+//! gain-scheduled actual-system SMC (MODEL.md "Controller"), with the sampling semantics of
+//! a co-simulation slave.
+//!
+//! # Sampling semantics
+//!
+//! The controller sees the plant only at communication points; the master holds its output
+//! over each step. [`NdoSmc::set_measurement`] only stores a sample. The sample is
+//! *consumed* by the next [`NdoSmc::output`] or [`NdoSmc::advance`], and only if it differs
+//! bitwise from the last consumed sample, so a master re-setting the same values does not
+//! make a new sample. A consumed sample is stamped with the controller time at consumption.
+//!
+//! Gauss-Seidel masters set `y(t_k)` and then read `U(t_k)`: the sample is fresh (age 0).
+//! Jacobi masters (libcosim, ECOS, fmpy.ssp) read `U(t_k)` before setting `y(t_k)`, so the
+//! latest sample is `y(t_{k-1})` (age `T`). A sample older than the current time is
+//! predicted forward by its age with the nominal model, the estimate `d_hat` and the input
+//! that was actually held over that age, before the law is evaluated. The input held over a
+//! step is the last output returned at the start of that step (what the master applied).
+
+use super::ControlError;
+use super::nominal::NominalModel;
+use super::observer::{DisturbanceObserver, ObserverPoint};
+use super::reference::{Reference, ReferenceSample};
+use super::serial::{Reader, Writer};
+use super::smc::{
+    GainSchedule, SwitchingLaw, TrackingGains, UncertaintyBounds, checked_input_gain,
+    switching_term,
+};
+use crate::physics::quadrotor::{as_array, from_array};
+use crate::physics::{Airframe, N_CHANNELS, State, position_index, rate_index};
+
+/// What [`NdoSmc::actual_system_law`] computes.
+struct LawOutput {
+    u: [f64; 4],
+    delta: [f64; 4],
+    gain: [f64; 4],
+}
+
+/// What the actual-system law drives the plant towards.
+#[derive(Clone, Copy)]
+enum Target<'a> {
+    /// The nominal model, with its control `u_n`.
+    Nominal(&'a [f64; 4]),
+    /// The reference itself (traditional SMC).
+    Reference(&'a ReferenceSample),
+}
+
+/// Relative tolerance when a requested time is matched with the controller's time.
+pub const TIME_TOLERANCE: f64 = 1e-9;
+
+/// Format version written first by [`NdoSmc::save`].
+const SERIAL_VERSION: f64 = 1.0;
+
+/// Which control law drives the plant (the controller FMU's `mode` parameter).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// Eq. 13 applied directly to the measured plant (no nominal model, no observer), with
+    /// the robust reaching law `lambda*s + K(x)*sgn(s)`: the baseline of Remark 3, whose
+    /// steady error is about `d/c`.
+    TraditionalSmc,
+    /// The actual-system SMC tracking the nominal model with `d_hat = 0`.
+    GainScheduledSmc,
+    /// The actual-system SMC with the disturbance observer (the paper's NDOSMC).
+    Ndosmc,
+}
+
+impl Mode {
+    /// The FMU's integer encoding: 0 traditional SMC, 1 gain-scheduled SMC, 2 NDOSMC.
+    pub fn index(self) -> i32 {
+        match self {
+            Self::TraditionalSmc => 0,
+            Self::GainScheduledSmc => 1,
+            Self::Ndosmc => 2,
+        }
+    }
+
+    /// Decodes [`Self::index`]; `None` for an unknown value.
+    pub fn from_index(index: i32) -> Option<Self> {
+        match index {
+            0 => Some(Self::TraditionalSmc),
+            1 => Some(Self::GainScheduledSmc),
+            2 => Some(Self::Ndosmc),
+            _ => None,
+        }
+    }
+}
+
+/// Every parameter of the controller; per-channel arrays are ordered roll, pitch, yaw,
+/// altitude.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControllerConfig {
+    /// Control law in use.
+    pub mode: Mode,
+    /// Realisation of `sgn` in both the nominal and the actual-system law.
+    pub switching: SwitchingLaw,
+    /// Surface slopes `c` (nominal surface `s` and actual surface `delta`) [1/s].
+    pub c: [f64; 4],
+    /// Nominal proportional reaching gains `k` (eq. 13) [1/s].
+    pub k: [f64; 4],
+    /// Nominal switching reaching gains `eta` (eq. 13).
+    pub eta: [f64; 4],
+    /// Linear gains on `delta` (the paper's `eta_i*delta_i` in eq. 21) [1/s].
+    pub lambda: [f64; 4],
+    /// Observer gains `h` [1/s].
+    pub h: [f64; 4],
+    /// Boundary-layer widths on `delta`.
+    pub boundary: [f64; 4],
+    /// Boundary-layer widths on the nominal `s`.
+    pub nominal_boundary: [f64; 4],
+    /// Largest slope `K/width` of the boundary layer on `delta`; the layer widens beyond
+    /// `boundary` when `K(x)` would exceed it (0 disables). [1/s]
+    pub max_switching_slope: [f64; 4],
+    /// Inputs of the gain scheduling `K(x)`.
+    pub bounds: UncertaintyBounds,
+    /// The controller's nominal airframe.
+    pub airframe: Airframe,
+    /// Largest RK4 sub-step of the nominal model [s].
+    pub nominal_max_step: f64,
+    /// Predict a sample older than the current time forward by its age (see the module
+    /// documentation); `false` uses stale samples as they are.
+    pub predict_stale_samples: bool,
+    /// Track the external reference set by [`NdoSmc::set_external_reference`] instead of
+    /// the paper's.
+    pub use_external_reference: bool,
+}
+
+impl Default for ControllerConfig {
+    /// The project's tuning for a 1 ms communication step (docs/CONTROLLER.md).
+    fn default() -> Self {
+        Self {
+            mode: Mode::Ndosmc,
+            switching: SwitchingLaw::BoundaryLayer,
+            c: [30.0; 4],
+            k: [5.0; 4],
+            eta: [2.0, 1.0, 1.8, 2.0],
+            lambda: [600.0; 4],
+            h: [1000.0; 4],
+            boundary: [0.05; 4],
+            nominal_boundary: [0.05; 4],
+            max_switching_slope: [200.0; 4],
+            bounds: UncertaintyBounds {
+                parameter_relative: [0.01, 0.05, 0.03, 0.07],
+                observer_error: [1e-3; 4],
+                mismatched: [0.6, 0.5, 1.5, 0.8],
+                matched: [0.0; 4],
+                epsilon: [0.1; 4],
+            },
+            airframe: Airframe::default(),
+            nominal_max_step: 1e-3,
+            predict_stale_samples: true,
+            use_external_reference: false,
+        }
+    }
+}
+
+impl ControllerConfig {
+    /// The paper's gains (section 4): `c = (20, 14, 14, 14)`, `eta = (2, 1, 1.8, 2)` (also
+    /// used as the linear gain on `delta`, as in eq. 21), `h = 30`, `sgn` switching. The
+    /// paper gives no `k`; `k = 5` is chosen (docs/CONTROLLER.md).
+    pub fn paper() -> Self {
+        let eta = [2.0, 1.0, 1.8, 2.0];
+        Self {
+            switching: SwitchingLaw::Sign,
+            c: [20.0, 14.0, 14.0, 14.0],
+            k: [5.0; 4],
+            eta,
+            lambda: eta,
+            h: [30.0; 4],
+            boundary: [0.0; 4],
+            nominal_boundary: [0.0; 4],
+            max_switching_slope: [0.0; 4],
+            bounds: UncertaintyBounds {
+                observer_error: [0.05; 4],
+                ..Self::default().bounds
+            },
+            ..Self::default()
+        }
+    }
+
+    /// The gains of the nominal SMC (eq. 13).
+    pub fn tracking_gains(&self) -> TrackingGains {
+        TrackingGains {
+            c: self.c,
+            k: self.k,
+            eta: self.eta,
+            law: self.switching,
+            width: self.nominal_boundary,
+        }
+    }
+
+    /// Checks that every gain is finite and non-negative, `c` positive, the airframe
+    /// physical and the bounds valid.
+    pub fn validate(&self) -> Result<(), ControlError> {
+        let non_negative = |v: &[f64; 4]| v.iter().all(|x| x.is_finite() && *x >= 0.0);
+        if !self.c.iter().all(|x| x.is_finite() && *x > 0.0) {
+            return Err(ControlError::InvalidConfig("c (finite, > 0)"));
+        }
+        let named = [
+            (&self.k, "k"),
+            (&self.eta, "eta"),
+            (&self.lambda, "lambda"),
+            (&self.h, "h"),
+            (&self.boundary, "boundary"),
+            (&self.nominal_boundary, "nominal_boundary"),
+            (&self.max_switching_slope, "max_switching_slope"),
+        ];
+        if let Some((_, name)) = named.iter().find(|(v, _)| !non_negative(v)) {
+            return Err(ControlError::InvalidConfig(name));
+        }
+        if !(self.nominal_max_step.is_finite() && self.nominal_max_step > 0.0) {
+            return Err(ControlError::InvalidConfig(
+                "nominal_max_step (finite, > 0)",
+            ));
+        }
+        GainSchedule::new(&self.airframe, &self.bounds).map(|_| ())
+    }
+}
+
+/// What the controller outputs at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControlOutput {
+    /// Control inputs `U1..U4` [N].
+    pub u: [f64; 4],
+    /// Disturbance estimate in use (0 in the modes without observer).
+    pub d_hat: [f64; 4],
+    /// Reference in use.
+    pub reference: ReferenceSample,
+    /// Nominal state `x_n`.
+    pub nominal: State,
+    /// Nominal sliding variables `s`.
+    pub s: [f64; 4],
+    /// Actual-system sliding variables `delta` (for the traditional SMC: its surface
+    /// `c*(p - ref) + (r - ref')` on the measured plant).
+    pub delta: [f64; 4],
+    /// Scheduled switching gains `K(x)`.
+    pub gain: [f64; 4],
+    /// Age of the sample the output was computed from [s].
+    pub sample_age: f64,
+}
+
+/// The NDOSMC controller as a co-simulation slave (see the module documentation).
+///
+/// It is `Clone` (an FMU saves and restores its state by cloning) and serializes to a flat
+/// `f64` buffer with [`Self::save`] / [`Self::load`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct NdoSmc {
+    config: ControllerConfig,
+    schedule: GainSchedule,
+    time: f64,
+    advanced: bool,
+    nominal: NominalModel,
+    observer: DisturbanceObserver,
+    measurement: State,
+    external_reference: Reference,
+    held_u: [f64; 4],
+    last_step: f64,
+    output_this_step: Option<[f64; 4]>,
+}
+
+impl NdoSmc {
+    /// A controller at `t = 0` with the measured state and the nominal model at zero;
+    /// call [`Self::initialize`] before use.
+    pub fn new(config: ControllerConfig) -> Result<Self, ControlError> {
+        config.validate()?;
+        let schedule = GainSchedule::new(&config.airframe, &config.bounds)?;
+        let zero = State::zeros();
+        Ok(Self {
+            config,
+            schedule,
+            time: 0.0,
+            advanced: false,
+            nominal: NominalModel {
+                airframe: config.airframe,
+                state: zero,
+            },
+            observer: DisturbanceObserver::new(config.h, 0.0, &zero),
+            measurement: zero,
+            external_reference: Reference::External {
+                time: 0.0,
+                sample: ReferenceSample::default(),
+            },
+            held_u: [0.0; 4],
+            last_step: 0.0,
+            output_this_step: None,
+        })
+    }
+
+    /// Starts at `t0` from `measured`: the nominal model starts at the measured state and
+    /// `d_hat = 0`. Until the first [`Self::advance`], a new sample re-initializes the same
+    /// way (a master may set the true initial state only after initialization).
+    pub fn initialize(&mut self, t0: f64, measured: &State) -> Result<(), ControlError> {
+        if !t0.is_finite() {
+            return Err(ControlError::NonFinite("start time"));
+        }
+        if !measured.iter().all(|v| v.is_finite()) {
+            return Err(ControlError::NonFinite("measurement"));
+        }
+        self.time = t0;
+        self.advanced = false;
+        self.measurement = *measured;
+        self.restart_from(measured);
+        if let Reference::External { time, .. } = &mut self.external_reference {
+            *time = t0;
+        }
+        Ok(())
+    }
+
+    fn restart_from(&mut self, measured: &State) {
+        self.nominal.state = *measured;
+        self.observer = DisturbanceObserver::new(self.config.h, self.time, measured);
+        self.held_u = [0.0, 0.0, 0.0, self.config.airframe.hover_thrust()];
+        self.last_step = 0.0;
+        self.output_this_step = None;
+    }
+
+    /// Stores the latest measured plant state (consumed lazily, see the module docs).
+    pub fn set_measurement(&mut self, measured: &State) {
+        self.measurement = *measured;
+    }
+
+    /// Sets the external reference at the current time; between calls it is extrapolated
+    /// to second order. Like a measurement, a bitwise-identical value is not a new sample
+    /// and keeps its original time.
+    pub fn set_external_reference(&mut self, sample: &ReferenceSample) {
+        let unchanged = matches!(self.external_reference, Reference::External { sample: old, .. }
+            if bitwise_equal(&[old.value, old.rate, old.accel], &[sample.value, sample.rate, sample.accel]));
+        if !unchanged {
+            self.external_reference = Reference::External {
+                time: self.time,
+                sample: *sample,
+            };
+        }
+    }
+
+    /// The output for the controller's current time `t`, from the latest sample.
+    pub fn output(&mut self, t: f64) -> Result<ControlOutput, ControlError> {
+        self.check_time(t)?;
+        self.consume_measurement()?;
+        let output = self.compute_output()?;
+        self.output_this_step = Some(output.u);
+        Ok(output)
+    }
+
+    /// Advances from `t` (the current time) over `h`: consumes a new sample, records the
+    /// input held over the step and integrates the nominal closed loop to `t + h`. On error
+    /// the state is unchanged except for a consumed sample.
+    pub fn advance(&mut self, t: f64, h: f64) -> Result<(), ControlError> {
+        self.check_time(t)?;
+        if !(h.is_finite() && h > 0.0) {
+            return Err(ControlError::InvalidStep(h));
+        }
+        self.consume_measurement()?;
+        let applied = match self.output_this_step {
+            Some(u) => u,
+            None => self.compute_output()?.u,
+        };
+        let reference = self.reference();
+        let gains = self.config.tracking_gains();
+        self.nominal.advance(
+            self.time,
+            h,
+            self.config.nominal_max_step,
+            &reference,
+            &gains,
+        )?;
+        self.held_u = applied;
+        self.last_step = h;
+        self.output_this_step = None;
+        self.time += h;
+        self.advanced = true;
+        Ok(())
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &ControllerConfig {
+        &self.config
+    }
+
+    /// The controller's current time [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The nominal state `x_n`.
+    pub fn nominal_state(&self) -> &State {
+        &self.nominal.state
+    }
+
+    /// The observer (its estimate is used only in [`Mode::Ndosmc`]).
+    pub fn observer(&self) -> &DisturbanceObserver {
+        &self.observer
+    }
+
+    /// The input held over the last completed step (`[0, 0, 0, m*g]` before any step).
+    pub fn held_input(&self) -> [f64; 4] {
+        self.held_u
+    }
+
+    fn check_time(&mut self, t: f64) -> Result<(), ControlError> {
+        if t.is_finite() && (t - self.time).abs() <= TIME_TOLERANCE * (1.0 + self.time.abs()) {
+            self.time = t;
+            Ok(())
+        } else {
+            Err(ControlError::TimeMismatch {
+                controller: self.time,
+                requested: t,
+            })
+        }
+    }
+
+    fn reference(&self) -> Reference {
+        if self.config.use_external_reference {
+            self.external_reference
+        } else {
+            Reference::Paper
+        }
+    }
+
+    fn consume_measurement(&mut self) -> Result<(), ControlError> {
+        if !self.observer.is_new(&self.measurement) {
+            return Ok(());
+        }
+        if !self.measurement.iter().all(|v| v.is_finite()) {
+            return Err(ControlError::NonFinite("measurement"));
+        }
+        let measured = self.measurement;
+        if self.advanced {
+            self.observer.consume(self.time, &measured);
+        } else {
+            self.restart_from(&measured);
+        }
+        Ok(())
+    }
+
+    fn estimate_in_use(&self) -> [f64; 4] {
+        match self.config.mode {
+            Mode::Ndosmc => self.observer.estimate(),
+            Mode::TraditionalSmc | Mode::GainScheduledSmc => [0.0; 4],
+        }
+    }
+
+    /// The latest sample, predicted forward to the current time when it is older.
+    ///
+    /// The prediction covers at most the last step, the only interval over which the held
+    /// input is known; a sample older than that (a plant whose outputs did not change
+    /// bitwise) is not extrapolated further.
+    fn plant_state_now(&self, d_hat: &[f64; 4]) -> (State, f64) {
+        let latest = &self.observer.latest;
+        let age = (self.time - latest.time).max(0.0);
+        let horizon = age.min(self.last_step);
+        if !(self.config.predict_stale_samples && horizon > 0.0) {
+            return (latest.sample, age);
+        }
+        // Nominal dynamics with the held input: exact for a double integrator, which is
+        // what each channel is over one step.
+        let airframe = &self.config.airframe;
+        let drift = airframe.drift(&latest.sample);
+        let gain = airframe.input_gain(&latest.sample);
+        let sample = as_array(&latest.sample);
+        let mut x = *sample;
+        for i in 0..N_CHANNELS {
+            let (p, r) = (position_index(i), rate_index(i));
+            let accel = drift[i] + gain[i] * self.held_u[i];
+            x[p] += horizon * (sample[r] + d_hat[i]) + 0.5 * horizon * horizon * accel;
+            x[r] += horizon * accel;
+        }
+        (from_array(x), age)
+    }
+
+    fn compute_output(&self) -> Result<ControlOutput, ControlError> {
+        let config = &self.config;
+        let reference_model = self.reference();
+        let reference = reference_model.at(self.time);
+        if !reference.is_finite() {
+            return Err(ControlError::NonFinite("reference"));
+        }
+        let gains = config.tracking_gains();
+        let nominal = self.nominal.control(self.time, &reference_model, &gains)?;
+        let d_hat = self.estimate_in_use();
+        let (x, sample_age) = self.plant_state_now(&d_hat);
+        let target = match config.mode {
+            // The traditional SMC tracks the reference itself: its "nominal trajectory" is
+            // the reference and its desired acceleration is ref''.
+            Mode::TraditionalSmc => Target::Reference(&reference),
+            Mode::GainScheduledSmc | Mode::Ndosmc => Target::Nominal(&nominal.u),
+        };
+        let LawOutput { u, delta, gain } = self.actual_system_law(&x, target, &d_hat)?;
+        if !u
+            .iter()
+            .chain(&delta)
+            .chain(&gain)
+            .chain(&nominal.s)
+            .all(|v| v.is_finite())
+        {
+            return Err(ControlError::NonFinite("control output"));
+        }
+        Ok(ControlOutput {
+            u,
+            d_hat,
+            reference,
+            nominal: self.nominal.state,
+            s: nominal.s,
+            delta,
+            gain,
+            sample_age,
+        })
+    }
+
+    /// Eq. 21 as corrected in MODEL.md, with the gain-scheduled `K(x)` and the configured
+    /// switching law.
+    ///
+    /// Against [`Target::Nominal`] this is the actual-system SMC that makes the plant follow
+    /// the nominal model. Against [`Target::Reference`] it is the traditional SMC of eq. 13
+    /// applied to the measured plant, with the robust reaching law `lambda*s + K(x)*sgn(s)`
+    /// in place of `k*s + eta*sgn(s)` so that it keeps sliding under the disturbance and
+    /// shows Remark 3's steady error `d/c`, not a reaching-law artefact.
+    fn actual_system_law(
+        &self,
+        x: &State,
+        target: Target<'_>,
+        d_hat: &[f64; 4],
+    ) -> Result<LawOutput, ControlError> {
+        let config = &self.config;
+        let airframe = &config.airframe;
+        let (drift, gain) = (airframe.drift(x), checked_input_gain(airframe, x)?);
+        let x = as_array(x);
+        // Target position, rate and acceleration per channel.
+        let (position, rate, accel): ([f64; 4], [f64; 4], [f64; 4]) = match target {
+            Target::Nominal(nominal_u) => {
+                let (drift_n, gain_n) = (
+                    airframe.drift(&self.nominal.state),
+                    checked_input_gain(airframe, &self.nominal.state)?,
+                );
+                let x_n = as_array(&self.nominal.state);
+                (
+                    std::array::from_fn(|i| x_n[position_index(i)]),
+                    std::array::from_fn(|i| x_n[rate_index(i)]),
+                    std::array::from_fn(|i| gain_n[i] * nominal_u[i] + drift_n[i]),
+                )
+            }
+            Target::Reference(reference) => (reference.value, reference.rate, reference.accel),
+        };
+        let mut delta = [0.0; 4];
+        let mut equivalent = [0.0; 4];
+        for i in 0..N_CHANNELS {
+            let (p, r) = (position_index(i), rate_index(i));
+            let rate_error = x[r] + d_hat[i] - rate[i];
+            delta[i] = config.c[i] * (x[p] - position[i]) + rate_error;
+            equivalent[i] = accel[i] - drift[i] - config.c[i] * rate_error;
+        }
+        let disturbance_term: [f64; 4] = std::array::from_fn(|i| match config.mode {
+            Mode::Ndosmc => (config.c[i] + config.h[i]) * config.bounds.observer_error[i],
+            Mode::TraditionalSmc | Mode::GainScheduledSmc => {
+                config.c[i] * config.bounds.mismatched[i]
+            }
+        });
+        let k = self
+            .schedule
+            .gain(&from_array(*x), &equivalent, &disturbance_term);
+        let u = std::array::from_fn(|i| {
+            let switching = switching_term(
+                config.switching,
+                k[i],
+                delta[i],
+                config.boundary[i],
+                config.max_switching_slope[i],
+            );
+            (equivalent[i] - switching - config.lambda[i] * delta[i]) / gain[i]
+        });
+        Ok(LawOutput { u, delta, gain: k })
+    }
+
+    /// Appends the complete controller (configuration and state) to `out` as `f64`s;
+    /// [`Self::load`] reads it back bit for bit.
+    pub fn save(&self, out: &mut Vec<f64>) {
+        let mut w = Writer(out);
+        w.value(SERIAL_VERSION);
+        write_config(&mut w, &self.config);
+        w.value(self.time);
+        w.flag(self.advanced);
+        w.state(&self.nominal.state);
+        w.flag(self.observer.anchor.is_some());
+        let anchor = self.observer.anchor.unwrap_or(self.observer.latest);
+        for point in [&anchor, &self.observer.latest] {
+            w.value(point.time);
+            w.state(&point.sample);
+            w.values(&point.estimate);
+        }
+        w.state(&self.measurement);
+        let (reference_time, reference) = match self.external_reference {
+            Reference::External { time, sample } => (time, sample),
+            Reference::Paper => (self.time, ReferenceSample::default()),
+        };
+        w.value(reference_time);
+        for part in [
+            &reference.value,
+            &reference.rate,
+            &reference.accel,
+            &self.held_u,
+        ] {
+            w.values(part);
+        }
+        w.value(self.last_step);
+        w.flag(self.output_this_step.is_some());
+        w.values(&self.output_this_step.unwrap_or_default());
+    }
+
+    /// Rebuilds a controller from the whole of `data` as written by [`Self::save`].
+    pub fn load(data: &[f64]) -> Result<Self, ControlError> {
+        let mut r = Reader::new(data);
+        if r.value()? != SERIAL_VERSION {
+            return Err(ControlError::CorruptState("unknown version"));
+        }
+        let config = read_config(&mut r)?;
+        let mut controller = Self::new(config)?;
+        controller.time = r.value()?;
+        controller.advanced = r.flag()?;
+        controller.nominal.state = r.state()?;
+        let has_anchor = r.flag()?;
+        let mut points = [controller.observer.latest; 2];
+        for point in &mut points {
+            *point = ObserverPoint {
+                time: r.value()?,
+                sample: r.state()?,
+                estimate: r.array()?,
+            };
+        }
+        controller.observer.anchor = has_anchor.then_some(points[0]);
+        controller.observer.latest = points[1];
+        controller.measurement = r.state()?;
+        let time = r.value()?;
+        let sample = ReferenceSample {
+            value: r.array()?,
+            rate: r.array()?,
+            accel: r.array()?,
+        };
+        controller.external_reference = Reference::External { time, sample };
+        controller.held_u = r.array()?;
+        controller.last_step = r.value()?;
+        let has_output = r.flag()?;
+        let output: [f64; 4] = r.array()?;
+        controller.output_this_step = has_output.then_some(output);
+        if r.remaining() != 0 {
+            return Err(ControlError::CorruptState("trailing data"));
+        }
+        Ok(controller)
+    }
+}
+
+fn bitwise_equal(a: &[[f64; 4]], b: &[[f64; 4]]) -> bool {
+    a.iter()
+        .flatten()
+        .zip(b.iter().flatten())
+        .all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+fn write_config(w: &mut Writer<'_>, c: &ControllerConfig) {
+    w.value(f64::from(c.mode.index()));
+    w.value(f64::from(c.switching.index()));
+    let b = &c.bounds;
+    for part in [
+        &c.c,
+        &c.k,
+        &c.eta,
+        &c.lambda,
+        &c.h,
+        &c.boundary,
+        &c.nominal_boundary,
+        &c.max_switching_slope,
+        &b.parameter_relative,
+        &b.observer_error,
+        &b.mismatched,
+        &b.matched,
+        &b.epsilon,
+    ] {
+        w.values(part);
+    }
+    let a = &c.airframe;
+    w.values(&[a.m, a.g, a.jr, a.ixx, a.iyy, a.izz, a.l, a.omega_r]);
+    w.value(c.nominal_max_step);
+    w.flag(c.predict_stale_samples);
+    w.flag(c.use_external_reference);
+}
+
+fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
+    let mode = Mode::from_index(r.index()?).ok_or(ControlError::CorruptState("mode"))?;
+    let switching =
+        SwitchingLaw::from_index(r.index()?).ok_or(ControlError::CorruptState("switching"))?;
+    let (c, k, eta, lambda, h) = (r.array()?, r.array()?, r.array()?, r.array()?, r.array()?);
+    let (boundary, nominal_boundary, max_switching_slope) = (r.array()?, r.array()?, r.array()?);
+    let bounds = UncertaintyBounds {
+        parameter_relative: r.array()?,
+        observer_error: r.array()?,
+        mismatched: r.array()?,
+        matched: r.array()?,
+        epsilon: r.array()?,
+    };
+    let [m, g, jr, ixx, iyy, izz, l, omega_r] = r.array()?;
+    Ok(ControllerConfig {
+        mode,
+        switching,
+        c,
+        k,
+        eta,
+        lambda,
+        h,
+        boundary,
+        nominal_boundary,
+        max_switching_slope,
+        bounds,
+        airframe: Airframe {
+            m,
+            g,
+            jr,
+            ixx,
+            iyy,
+            izz,
+            l,
+            omega_r,
+        },
+        nominal_max_step: r.value()?,
+        predict_stale_samples: r.flag()?,
+        use_external_reference: r.flag()?,
+    })
+}

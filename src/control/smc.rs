@@ -1,0 +1,445 @@
+//! Sliding-mode building blocks: switching laws, the reaching-law tracking controller of
+//! eq. 13, and the state-dependent switching gain `K(x)` of the actual-system law.
+
+use super::ControlError;
+use super::reference::ReferenceSample;
+use crate::physics::quadrotor::as_array;
+use crate::physics::{Airframe, N_CHANNELS, State, position_index, rate_index};
+
+/// Smallest `|cos(phi)*cos(theta)|` for which the thrust is inverted; below it the
+/// altitude channel has (almost) no control authority and the law reports an error.
+pub const MIN_THRUST_PROJECTION: f64 = 1e-6;
+
+/// How the discontinuous term `sgn(sigma)` is realised.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SwitchingLaw {
+    /// The paper's `sgn(sigma)`; chatters when the output is held over a sampling step.
+    Sign,
+    /// The boundary layer `sat(sigma / width)`: linear inside `|sigma| < width`, `sgn`
+    /// outside. A width `<= 0` falls back to [`SwitchingLaw::Sign`].
+    BoundaryLayer,
+}
+
+impl SwitchingLaw {
+    /// The FMU's integer encoding: 0 sign, 1 boundary layer.
+    pub fn index(self) -> i32 {
+        match self {
+            Self::Sign => 0,
+            Self::BoundaryLayer => 1,
+        }
+    }
+
+    /// Decodes [`Self::index`]; `None` for an unknown value.
+    pub fn from_index(index: i32) -> Option<Self> {
+        match index {
+            0 => Some(Self::Sign),
+            1 => Some(Self::BoundaryLayer),
+            _ => None,
+        }
+    }
+
+    /// `sgn(sigma)` or `sat(sigma / width)`.
+    pub fn apply(self, sigma: f64, width: f64) -> f64 {
+        match self {
+            Self::BoundaryLayer if width > 0.0 => saturation(sigma / width),
+            _ => sign(sigma),
+        }
+    }
+}
+
+/// `sgn(x)` with `sgn(0) = 0` (so an exact equilibrium is not kicked).
+pub fn sign(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// `sat(x) = clamp(x, -1, 1)`.
+pub fn saturation(x: f64) -> f64 {
+    x.clamp(-1.0, 1.0)
+}
+
+/// Gains of the reaching-law tracking controller (eq. 10-13), per channel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TrackingGains {
+    /// Surface slope `c` in `s = c*e + e'`.
+    pub c: [f64; 4],
+    /// Proportional reaching gain `k` of `s' = -k*s - eta*sgn(s)`.
+    pub k: [f64; 4],
+    /// Switching reaching gain `eta`.
+    pub eta: [f64; 4],
+    /// Realisation of `sgn`.
+    pub law: SwitchingLaw,
+    /// Boundary-layer widths on `s` (used by [`SwitchingLaw::BoundaryLayer`]).
+    pub width: [f64; 4],
+}
+
+/// Output of [`tracking_control`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TrackingControl {
+    /// Control inputs `U1..U4` [N].
+    pub u: [f64; 4],
+    /// Sliding variables `s_i = c_i*e_i + (r_i - ref_i')`.
+    pub s: [f64; 4],
+}
+
+/// Eq. 13 for the model `p' = r`, `r' = F(x) + B(x)*u` of `airframe` at state `x`:
+/// `u = B(x)^-1 * (-c*(r - ref') - F(x) + ref'' - k*s - eta*sgn(s))`, which gives
+/// `s' = -k*s - eta*sgn(s)`. Used on the nominal model and, for the traditional-SMC
+/// baseline, directly on the measured plant (where `p' = r + d` makes it miss by `d/c`).
+pub fn tracking_control(
+    airframe: &Airframe,
+    x: &State,
+    reference: &ReferenceSample,
+    gains: &TrackingGains,
+) -> Result<TrackingControl, ControlError> {
+    let drift = airframe.drift(x);
+    let input_gain = checked_input_gain(airframe, x)?;
+    let x = as_array(x);
+    let mut u = [0.0; 4];
+    let mut s = [0.0; 4];
+    for i in 0..N_CHANNELS {
+        let e = x[position_index(i)] - reference.value[i];
+        let e_rate = x[rate_index(i)] - reference.rate[i];
+        s[i] = gains.c[i] * e + e_rate;
+        let accel = -gains.c[i] * e_rate - drift[i] + reference.accel[i]
+            - gains.k[i] * s[i]
+            - gains.eta[i] * gains.law.apply(s[i], gains.width[i]);
+        u[i] = accel / input_gain[i];
+    }
+    Ok(TrackingControl { u, s })
+}
+
+/// `B(x)` of `airframe`, or an error when the thrust projection is (nearly) singular.
+pub fn checked_input_gain(airframe: &Airframe, x: &State) -> Result<[f64; 4], ControlError> {
+    let projection = crate::physics::quadrotor::thrust_projection(x);
+    if projection.abs() >= MIN_THRUST_PROJECTION {
+        Ok(airframe.input_gain(x))
+    } else {
+        Err(ControlError::ThrustProjectionSingular { projection })
+    }
+}
+
+/// The switching term `K*sgn(delta)` of the actual-system law, realised by `law`.
+///
+/// For the boundary layer the width is `max(width, K / max_slope)`: the slope `K/width`
+/// inside the layer never exceeds `max_slope` even when the scheduled gain `K(x)` grows,
+/// which keeps the sampled loop stable (Slotine's balance condition used as a floor). A
+/// `max_slope <= 0` disables the floor.
+pub fn switching_term(law: SwitchingLaw, gain: f64, delta: f64, width: f64, max_slope: f64) -> f64 {
+    let effective_width = if max_slope > 0.0 {
+        width.max(gain / max_slope)
+    } else {
+        width
+    };
+    gain * law.apply(delta, effective_width)
+}
+
+/// Bounds of what the actual-system law cannot cancel, the inputs of the gain scheduling.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UncertaintyBounds {
+    /// Relative bounds of `Ixx, Iyy, Izz, m` around the controller's nominal values
+    /// (fractions, each in `[0, 1)`); eq. 38 with `alpha = (1, 5, 3, 7)` % needs
+    /// `(0.01, 0.05, 0.03, 0.07)`.
+    pub parameter_relative: [f64; 4],
+    /// Bound `d~*` of the observer error `|d - d_hat|` per channel.
+    pub observer_error: [f64; 4],
+    /// Bound `d*` of the mismatched disturbance (used without the observer).
+    pub mismatched: [f64; 4],
+    /// Bound `D*` of the matched disturbance.
+    pub matched: [f64; 4],
+    /// Margin `epsilon` added to `K(x)`.
+    pub epsilon: [f64; 4],
+}
+
+/// The state-dependent switching gain `K(x)` (gain scheduling).
+///
+/// Substituting the actual-system law into `delta'` leaves, with `beta = B/B_n - 1`,
+///
+/// ```text
+/// delta' = (c + h)*(d - d_hat) + (F - F_n)(x) + beta*Q + D - (1 + beta)*(K*sgn(delta) + lambda*delta)
+/// ```
+///
+/// where `Q = B_n(x)*u_eq` is the part of the law without the switching and linear terms.
+/// Sliding is enforced when `(1 - beta*) K >= |(c+h) d~| + |F - F_n| + beta* |Q| + D*`, so
+///
+/// ```text
+/// K(x) = ((c + h)*d~* + dF*(x) + beta* |Q| + D*) / (1 - beta*) + epsilon
+/// ```
+///
+/// with `dF*(x) = |da1| |dtheta dpsi| + |da2| |dtheta omega_r|` (roll, likewise pitch and
+/// yaw, 0 for altitude) and `|da_j|`, `beta*` the worst cases over the parameter box.
+/// Without the observer the first term is `c*d*`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GainSchedule {
+    /// `beta*_i`: worst relative error of the input gain `b_i`.
+    pub input_gain_bound: [f64; 4],
+    /// Worst `|a_j - a_jn|`, `j = 1..5`.
+    pub drift_coefficient_bound: [f64; 5],
+    /// The nominal relative rotor speed used in the gyroscopic terms.
+    pub omega_r: f64,
+    /// The bounds the schedule was built from.
+    pub bounds: UncertaintyBounds,
+}
+
+impl GainSchedule {
+    /// Precomputes the worst cases over the 16 corners of the box
+    /// `Ixx, Iyy, Izz, m in nominal*(1 +- parameter_relative)`. The coefficients are ratios
+    /// of affine functions of the parameters, so their extremes lie on corners.
+    pub fn new(nominal: &Airframe, bounds: &UncertaintyBounds) -> Result<Self, ControlError> {
+        if !nominal.is_physical() {
+            return Err(ControlError::InvalidConfig("nominal airframe"));
+        }
+        if !bounds
+            .parameter_relative
+            .iter()
+            .all(|r| (0.0..1.0).contains(r))
+        {
+            return Err(ControlError::InvalidConfig(
+                "parameter_relative (each in [0, 1))",
+            ));
+        }
+        let other = [
+            bounds.observer_error,
+            bounds.mismatched,
+            bounds.matched,
+            bounds.epsilon,
+        ];
+        if !other.iter().flatten().all(|v| v.is_finite() && *v >= 0.0) {
+            return Err(ControlError::InvalidConfig(
+                "uncertainty bounds (finite, >= 0)",
+            ));
+        }
+        let a_nominal = nominal.drift_coefficients();
+        let b_nominal = nominal.input_coefficients();
+        let mut drift_coefficient_bound = [0.0; 5];
+        let mut input_gain_bound = [0.0; 4];
+        let rel = bounds.parameter_relative;
+        for corner in 0..16u32 {
+            let scale = |bit: u32, r: f64| {
+                if corner & (1 << bit) == 0 {
+                    1.0 - r
+                } else {
+                    1.0 + r
+                }
+            };
+            let a = Airframe {
+                ixx: nominal.ixx * scale(0, rel[0]),
+                iyy: nominal.iyy * scale(1, rel[1]),
+                izz: nominal.izz * scale(2, rel[2]),
+                m: nominal.m * scale(3, rel[3]),
+                ..*nominal
+            };
+            for (bound, (now, nom)) in drift_coefficient_bound
+                .iter_mut()
+                .zip(a.drift_coefficients().iter().zip(&a_nominal))
+            {
+                *bound = f64::max(*bound, (now - nom).abs());
+            }
+            for (bound, (now, nom)) in input_gain_bound
+                .iter_mut()
+                .zip(a.input_coefficients().iter().zip(&b_nominal))
+            {
+                *bound = f64::max(*bound, (now / nom - 1.0).abs());
+            }
+        }
+        if input_gain_bound.iter().any(|b| *b >= 1.0) {
+            return Err(ControlError::InvalidConfig(
+                "parameter_relative: input gain may change sign",
+            ));
+        }
+        Ok(Self {
+            input_gain_bound,
+            drift_coefficient_bound,
+            omega_r: nominal.omega_r,
+            bounds: *bounds,
+        })
+    }
+
+    /// `dF*_i(x)`: bound of `|F_i(x) - F_ni(x)|` at state `x`.
+    pub fn drift_bound(&self, x: &State) -> [f64; 4] {
+        let [da1, da2, da3, da4, da5] = self.drift_coefficient_bound;
+        let x = as_array(x);
+        let (dphi, dtheta, dpsi) = (x[1].abs(), x[3].abs(), x[5].abs());
+        let w = self.omega_r.abs();
+        [
+            da1 * dtheta * dpsi + da2 * dtheta * w,
+            da3 * dphi * dpsi + da4 * dphi * w,
+            da5 * dphi * dtheta,
+            0.0,
+        ]
+    }
+
+    /// `K(x)` for the equivalent input `Q = B_n(x)*u_eq` at plant state `x`, where
+    /// `disturbance_term` is `(c + h)*d~*` with the observer or `c*d*` without it.
+    pub fn gain(&self, x: &State, equivalent: &[f64; 4], disturbance_term: &[f64; 4]) -> [f64; 4] {
+        let drift = self.drift_bound(x);
+        std::array::from_fn(|i| {
+            let beta = self.input_gain_bound[i];
+            let uncovered = disturbance_term[i]
+                + drift[i]
+                + beta * equivalent[i].abs()
+                + self.bounds.matched[i];
+            uncovered / (1.0 - beta) + self.bounds.epsilon[i]
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::InertiaVariation;
+
+    #[test]
+    fn switching_laws() {
+        assert_eq!(sign(0.0), 0.0);
+        assert_eq!(sign(-3.0), -1.0);
+        assert_eq!(SwitchingLaw::Sign.apply(1e-9, 0.1), 1.0);
+        assert_eq!(SwitchingLaw::BoundaryLayer.apply(0.05, 0.1), 0.5);
+        assert_eq!(SwitchingLaw::BoundaryLayer.apply(-3.0, 0.1), -1.0);
+        assert_eq!(SwitchingLaw::BoundaryLayer.apply(0.05, 0.0), 1.0);
+        for law in [SwitchingLaw::Sign, SwitchingLaw::BoundaryLayer] {
+            assert_eq!(SwitchingLaw::from_index(law.index()), Some(law));
+        }
+        assert_eq!(SwitchingLaw::from_index(7), None);
+        // The slope floor widens the layer when the gain is large.
+        let term = switching_term(SwitchingLaw::BoundaryLayer, 10.0, 0.01, 0.01, 100.0);
+        assert!((term - 10.0 * 0.01 / 0.1).abs() < 1e-15);
+        assert_eq!(
+            switching_term(SwitchingLaw::BoundaryLayer, 1.0, 0.01, 0.01, 100.0),
+            1.0
+        );
+    }
+
+    #[test]
+    fn tracking_control_gives_the_reaching_law() {
+        // With the law applied to its own model, s' = -k s - eta sgn(s) exactly.
+        let airframe = Airframe {
+            omega_r: 5.0,
+            ..Airframe::default()
+        };
+        let gains = TrackingGains {
+            c: [20.0, 14.0, 14.0, 14.0],
+            k: [3.0; 4],
+            eta: [2.0, 1.0, 1.8, 2.0],
+            law: SwitchingLaw::Sign,
+            width: [0.0; 4],
+        };
+        let x = State::from_column_slice(&[0.1, 0.2, -0.1, 0.3, 0.05, -0.4, 1.0, 0.5]);
+        let reference = ReferenceSample {
+            value: [0.0, 0.1, 0.2, 2.0],
+            rate: [0.1; 4],
+            accel: [0.3; 4],
+        };
+        let control = tracking_control(&airframe, &x, &reference, &gains).unwrap();
+        let dx = crate::physics::derivative(&airframe, &x, &control.u, &[0.0; 4], &[0.0; 4]);
+        for i in 0..4 {
+            let s_rate = gains.c[i] * (dx[position_index(i)] - reference.rate[i])
+                + dx[rate_index(i)]
+                - reference.accel[i];
+            let want = -gains.k[i] * control.s[i] - gains.eta[i] * sign(control.s[i]);
+            assert!(
+                (s_rate - want).abs() < 1e-9,
+                "channel {i}: {s_rate} vs {want}"
+            );
+        }
+        let upside_down = State::from_column_slice(&[
+            std::f64::consts::FRAC_PI_2,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+        ]);
+        assert!(matches!(
+            tracking_control(&airframe, &upside_down, &reference, &gains),
+            Err(ControlError::ThrustProjectionSingular { .. })
+        ));
+    }
+
+    fn bounds() -> UncertaintyBounds {
+        UncertaintyBounds {
+            parameter_relative: [0.01, 0.05, 0.03, 0.07],
+            observer_error: [0.0; 4],
+            mismatched: [0.0; 4],
+            matched: [0.0; 4],
+            epsilon: [0.0; 4],
+        }
+    }
+
+    #[test]
+    fn scheduled_gain_covers_the_actual_mismatch_of_eq_38() {
+        let nominal = Airframe {
+            omega_r: 30.0,
+            ..Airframe::default()
+        };
+        let schedule = GainSchedule::new(&nominal, &bounds()).unwrap();
+        // b4 = 1/m with m within +-7 %: the worst relative error is 0.07/0.93.
+        assert!((schedule.input_gain_bound[3] - 0.07 / 0.93).abs() < 1e-12);
+        let variation = InertiaVariation::default();
+        let mut worst_margin = f64::INFINITY;
+        for step in 0..200 {
+            let t = step as f64 * 0.0317;
+            let actual = variation.airframe_at(&nominal, t);
+            let x = State::from_column_slice(&[
+                0.2,
+                3.0 * t.sin(),
+                -0.1,
+                -2.0,
+                0.3,
+                4.0 * t.cos(),
+                1.0,
+                0.0,
+            ]);
+            let q = [0.5 * t.cos(), -0.7, 1.2, 9.81 + t];
+            let k = schedule.gain(&x, &q, &[0.0; 4]);
+            let (f, f_n) = (actual.drift(&x), nominal.drift(&x));
+            let (b, b_n) = (actual.input_gain(&x), nominal.input_gain(&x));
+            for i in 0..4 {
+                let beta = b[i] / b_n[i] - 1.0;
+                let uncovered = (f[i] - f_n[i]).abs() + beta.abs() * q[i].abs();
+                // Sliding requires (1 + beta) K >= uncovered.
+                worst_margin = worst_margin.min((1.0 + beta) * k[i] - uncovered);
+            }
+        }
+        assert!(worst_margin >= -1e-12, "margin {worst_margin}");
+    }
+
+    #[test]
+    fn scheduled_gain_grows_with_the_state_dependent_terms() {
+        let schedule = GainSchedule::new(&Airframe::default(), &bounds()).unwrap();
+        let still = State::zeros();
+        let spinning = State::from_column_slice(&[0.0, 2.0, 0.0, 3.0, 0.0, 4.0, 0.0, 0.0]);
+        let q = [0.1, 0.1, 0.1, 9.81];
+        let (k_still, k_spin) = (
+            schedule.gain(&still, &q, &[0.0; 4]),
+            schedule.gain(&spinning, &q, &[0.0; 4]),
+        );
+        for i in 0..3 {
+            assert!(k_spin[i] > k_still[i], "channel {i}");
+        }
+        let k_climb = schedule.gain(&still, &[0.1, 0.1, 0.1, 50.0], &[0.0; 4]);
+        assert!(k_climb[3] > k_still[3]);
+        let k_obs = schedule.gain(&still, &q, &[1.0; 4]);
+        for i in 0..4 {
+            let want = 1.0 / (1.0 - schedule.input_gain_bound[i]);
+            assert!((k_obs[i] - k_still[i] - want).abs() < 1e-12, "channel {i}");
+        }
+        assert!(
+            GainSchedule::new(
+                &Airframe::default(),
+                &UncertaintyBounds {
+                    parameter_relative: [1.0; 4],
+                    ..bounds()
+                }
+            )
+            .is_err()
+        );
+    }
+}
