@@ -16,6 +16,8 @@ use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
 
 // The tables refer to `crate::fmi::spec`, as in the library; these modules give them that path.
+#[path = "src/models/controller/variables.rs"]
+mod controller_variables;
 #[path = "src/models/quadrotor/variables.rs"]
 mod quadrotor_variables;
 #[path = "src/fmi/spec.rs"]
@@ -279,11 +281,18 @@ fn main() -> io::Result<()> {
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=src/fmi/spec.rs");
     let out_dir = PathBuf::from(std::env::var("OUT_DIR").map_err(io::Error::other)?);
-    let models: [(&ModelInfo, &str, &str); 1] = [(
-        &quadrotor_variables::INFO,
-        "src/models/quadrotor/variables.rs",
-        "QUADROTOR",
-    )];
+    let models: [(&ModelInfo, &str, &str); 2] = [
+        (
+            &quadrotor_variables::INFO,
+            "src/models/quadrotor/variables.rs",
+            "QUADROTOR",
+        ),
+        (
+            &controller_variables::INFO,
+            "src/models/controller/variables.rs",
+            "NDOSMCCONTROLLER",
+        ),
+    ];
     for (info, source, env_name) in models {
         println!("cargo:rerun-if-changed={source}");
         let draft = model_description(info, GUID_PLACEHOLDER)?;

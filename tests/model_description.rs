@@ -8,11 +8,18 @@ use ndosmc::fmi::spec::{self, ModelInfo, Start};
 use ndosmc::models;
 
 fn cases() -> Vec<(&'static ModelInfo, &'static str, &'static str)> {
-    vec![(
-        models::QuadrotorFmu::INFO,
-        models::QuadrotorFmu::GUID,
-        models::QUADROTOR_MODEL_DESCRIPTION,
-    )]
+    vec![
+        (
+            models::QuadrotorFmu::INFO,
+            models::QuadrotorFmu::GUID,
+            models::QUADROTOR_MODEL_DESCRIPTION,
+        ),
+        (
+            models::ControllerFmu::INFO,
+            models::ControllerFmu::GUID,
+            models::CONTROLLER_MODEL_DESCRIPTION,
+        ),
+    ]
 }
 
 #[test]

@@ -30,13 +30,22 @@ struct FmuSource {
 }
 
 fn sources() -> Vec<FmuSource> {
-    vec![FmuSource {
-        info: models::QuadrotorFmu::INFO,
-        guid: models::QuadrotorFmu::GUID,
-        model_description: models::QUADROTOR_MODEL_DESCRIPTION,
-        notes_html: models::quadrotor::NOTES_HTML,
-        library: "libquadrotor_fmu.so",
-    }]
+    vec![
+        FmuSource {
+            info: models::QuadrotorFmu::INFO,
+            guid: models::QuadrotorFmu::GUID,
+            model_description: models::QUADROTOR_MODEL_DESCRIPTION,
+            notes_html: models::quadrotor::NOTES_HTML,
+            library: "libquadrotor_fmu.so",
+        },
+        FmuSource {
+            info: models::ControllerFmu::INFO,
+            guid: models::ControllerFmu::GUID,
+            model_description: models::CONTROLLER_MODEL_DESCRIPTION,
+            notes_html: models::controller::NOTES_HTML,
+            library: "libndosmc_controller_fmu.so",
+        },
+    ]
 }
 
 fn write_fmu(source: &FmuSource, lib_dir: &Path, out_dir: &Path) -> Result<PathBuf, String> {

@@ -1,0 +1,196 @@
+//! The NdoSmcController FMU through its C ABI: the built library is loaded with
+//! `libloading` and driven like a master drives it.
+
+#[path = "../../../tests/common/fmi_harness.rs"]
+mod harness;
+
+use harness::{ERROR, Instance, Library, OK};
+use ndosmc::control::paper_reference;
+use ndosmc::fmi::model::Model;
+use ndosmc::models::ControllerFmu;
+use ndosmc::models::controller::variables::vr;
+
+fn library() -> &'static Library {
+    use std::sync::OnceLock;
+    static LIB: OnceLock<Library> = OnceLock::new();
+    LIB.get_or_init(|| Library::load("ndosmc_controller_fmu", ControllerFmu::GUID))
+}
+
+const MEASURED: [u32; 8] = [
+    vr::PHI,
+    vr::DPHI,
+    vr::THETA,
+    vr::DTHETA,
+    vr::PSI,
+    vr::DPSI,
+    vr::Z,
+    vr::DZ,
+];
+const CONTROL: [u32; 4] = [vr::U1, vr::U2, vr::U3, vr::U4];
+
+fn measure(fmu: &Instance<'_>, x: [f64; 8]) {
+    assert_eq!(
+        fmu.set_real(&MEASURED, &x),
+        OK,
+        "{:?}",
+        harness::messages(&fmu.name)
+    );
+}
+
+#[test]
+fn at_rest_on_the_reference_the_control_is_finite_and_thrust_near_hover() {
+    let fmu = library().instantiate("rest");
+    fmu.initialize();
+    let u = fmu.get_real(&CONTROL);
+    assert!(u.iter().all(|x| x.is_finite()), "{u:?}");
+    // z starts 2 m below the reference: the thrust is above hover.
+    assert!(u[3] > 0.18 * 9.81, "{u:?}");
+    let reference = fmu.get_real(&[vr::PHI_REF, vr::THETA_REF, vr::PSI_REF, vr::Z_REF]);
+    assert_eq!(reference, paper_reference(0.0).value.to_vec());
+}
+
+#[test]
+fn outputs_follow_the_measurement_set_at_the_same_instant() {
+    let fmu = library().instantiate("feedthrough");
+    fmu.initialize();
+    let before = fmu.get_real(&CONTROL);
+    measure(&fmu, [0.05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    let after = fmu.get_real(&CONTROL);
+    assert_ne!(before[0], after[0], "U1 must react to phi at once");
+}
+
+#[test]
+fn invalid_gains_and_modes_are_refused() {
+    let fmu = library().instantiate("bad-gains");
+    assert_eq!(fmu.set_real(&[vr::C1], &[0.0]), ERROR);
+    assert!(fmu.logged(&["c1", "below the minimum"]));
+    assert_eq!(fmu.reset(), OK);
+    assert_eq!(fmu.set_integer(&[vr::MODE], &[3]), ERROR);
+    assert!(fmu.logged(&["mode = 3", "above the maximum"]));
+    assert_eq!(fmu.reset(), OK);
+    assert_eq!(fmu.set_real(&[vr::H1], &[f64::NAN]), ERROR);
+    assert_eq!(fmu.reset(), OK);
+    fmu.initialize();
+    assert_eq!(fmu.set_real(&[vr::C2], &[10.0]), ERROR);
+    assert!(fmu.logged(&["c2", "fixed parameter"]));
+}
+
+#[test]
+fn a_singular_thrust_projection_is_an_error_not_a_nan() {
+    let fmu = library().instantiate("singular");
+    fmu.initialize();
+    measure(
+        &fmu,
+        [
+            std::f64::consts::FRAC_PI_2,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+        ],
+    );
+    let (status, values) = fmu.get_real_into(&CONTROL, 7.0);
+    assert_eq!(status, ERROR);
+    assert_eq!(values, vec![7.0; 4]);
+    assert!(fmu.logged(&["thrust projection singular"]));
+}
+
+fn closed_loop_step(fmu: &Instance<'_>, k: usize) {
+    // A synthetic plant response: the measurement follows the reference with a small lag.
+    let t = k as f64 * 1e-3;
+    let r = paper_reference(t - 0.01);
+    let x = [
+        r.value[0],
+        r.rate[0],
+        r.value[1],
+        r.rate[1],
+        r.value[2],
+        r.rate[2],
+        2.0 - (-t).exp(),
+        (-t).exp(),
+    ];
+    measure(fmu, x);
+    let _ = fmu.get_real(&CONTROL);
+    assert_eq!(
+        fmu.do_step(t, 1e-3),
+        OK,
+        "{:?}",
+        harness::messages(&fmu.name)
+    );
+}
+
+#[test]
+fn a_restored_or_deserialized_state_continues_bit_identically() {
+    let fmu = library().instantiate("ctrl-state");
+    fmu.initialize();
+    for k in 0..500 {
+        closed_loop_step(&fmu, k);
+    }
+    let (status, mut saved) = fmu.get_state();
+    assert_eq!(status, OK);
+    let bytes = fmu.serialize(saved);
+    for k in 500..700 {
+        closed_loop_step(&fmu, k);
+    }
+    let first: Vec<u64> = fmu.get_real(&CONTROL).iter().map(|x| x.to_bits()).collect();
+    assert_eq!(fmu.set_state(saved), OK);
+    for k in 500..700 {
+        closed_loop_step(&fmu, k);
+    }
+    let second: Vec<u64> = fmu.get_real(&CONTROL).iter().map(|x| x.to_bits()).collect();
+    assert_eq!(first, second);
+    assert_eq!(fmu.free_state(&mut saved), OK);
+
+    let other = library().instantiate("ctrl-state-copy");
+    let (status, mut restored) = other.deserialize(&bytes);
+    assert_eq!(status, OK, "{:?}", harness::messages("ctrl-state-copy"));
+    assert_eq!(other.set_state(restored), OK);
+    assert_eq!(other.free_state(&mut restored), OK);
+    for k in 500..700 {
+        closed_loop_step(&other, k);
+    }
+    let third: Vec<u64> = other
+        .get_real(&CONTROL)
+        .iter()
+        .map(|x| x.to_bits())
+        .collect();
+    assert_eq!(first, third);
+}
+
+#[test]
+fn instances_on_several_threads_do_not_interfere() {
+    let run_one = |k: usize| {
+        let fmu = library().instantiate(&format!("ctrl-thread-{k}"));
+        assert_eq!(fmu.set_integer(&[vr::MODE], &[(k % 3) as i32]), OK);
+        fmu.initialize();
+        for step in 0..300 {
+            closed_loop_step(&fmu, step);
+        }
+        fmu.get_real(&CONTROL)
+    };
+    let expected: Vec<Vec<f64>> = (0..6).map(run_one).collect();
+    let parallel: Vec<Vec<f64>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..6).map(|k| scope.spawn(move || run_one(k))).collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    assert_eq!(expected, parallel);
+}
+
+#[test]
+fn state_machine_and_bad_references() {
+    let fmu = library().instantiate("ctrl-fsm");
+    assert_eq!(fmu.do_step(0.0, 1e-3), ERROR);
+    assert!(fmu.logged(&["fmi2DoStep", "state Instantiated"]));
+    assert_eq!(fmu.reset(), OK);
+    fmu.initialize();
+    let (status, values) = fmu.get_real_into(&[vr::U1, 4242], 1.5);
+    assert_eq!(status, ERROR);
+    assert_eq!(values, vec![1.5, 1.5]);
+    assert_eq!(fmu.reset(), OK);
+    fmu.initialize();
+    assert_eq!(fmu.set_real(&[vr::U1], &[1.0]), ERROR);
+    assert!(fmu.logged(&["U1", "cannot be set"]));
+}

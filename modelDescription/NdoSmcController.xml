@@ -1,0 +1,474 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{cbb3a3d9-1f6e-d886-5d96-e4a633e9a08a}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="NdoSmcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Messages reported with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages reported with status fmi2Discard"/>
+    <Category name="logStatusError" description="Messages reported with status fmi2Error"/>
+    <Category name="logStatusFatal" description="Messages reported with status fmi2Fatal"/>
+    <Category name="logEvents" description="Initialization, disturbance onset and other events"/>
+    <Category name="logAll" description="Every call of an fmi2 function, with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="phi" valueReference="0" description="Measured roll angle (connect to the plant output phi)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dphi" valueReference="1" description="Measured roll rate state (connect to the plant output dphi)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="2" description="Measured pitch angle (connect to the plant output theta)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dtheta" valueReference="3" description="Measured pitch rate state (connect to the plant output dtheta)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="4" description="Measured yaw angle (connect to the plant output psi)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dpsi" valueReference="5" description="Measured yaw rate state (connect to the plant output dpsi)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z" valueReference="6" description="Measured altitude (connect to the plant output z)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dz" valueReference="7" description="Measured vertical velocity state (connect to the plant output dz)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_ref_ext" valueReference="8" description="External roll reference (used when use_external_reference = true)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_ref_ext_d" valueReference="9" description="First derivative of the external roll reference" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_ref_ext_dd" valueReference="10" description="Second derivative of the external roll reference" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_ref_ext" valueReference="11" description="External pitch reference (used when use_external_reference = true)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_ref_ext_d" valueReference="12" description="First derivative of the external pitch reference" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_ref_ext_dd" valueReference="13" description="Second derivative of the external pitch reference" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_ref_ext" valueReference="14" description="External yaw reference (used when use_external_reference = true)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_ref_ext_d" valueReference="15" description="First derivative of the external yaw reference" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_ref_ext_dd" valueReference="16" description="Second derivative of the external yaw reference" causality="input" variability="continuous">
+      <Real unit="rad/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_ref_ext" valueReference="17" description="External altitude reference (used when use_external_reference = true)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_ref_ext_d" valueReference="18" description="First derivative of the external altitude reference" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_ref_ext_dd" valueReference="19" description="Second derivative of the external altitude reference" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="U1" valueReference="20" description="Roll control input (moment l*U1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="U2" valueReference="21" description="Pitch control input (moment l*U2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="U3" valueReference="22" description="Yaw control input (moment l*U3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="U4" valueReference="23" description="Total thrust" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_hat1" valueReference="24" description="Observer estimate of the mismatched roll disturbance d1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_hat2" valueReference="25" description="Observer estimate of the mismatched pitch disturbance d2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_hat3" valueReference="26" description="Observer estimate of the mismatched yaw disturbance d3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_hat4" valueReference="27" description="Observer estimate of the mismatched altitude disturbance d4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_ref" valueReference="28" description="Roll reference in use" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_ref" valueReference="29" description="Pitch reference in use" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_ref" valueReference="30" description="Yaw reference in use" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_ref" valueReference="31" description="Altitude reference in use" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_n" valueReference="32" description="Nominal model: roll angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="dphi_n" valueReference="33" description="Nominal model: roll rate state" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_n" valueReference="34" description="Nominal model: pitch angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="dtheta_n" valueReference="35" description="Nominal model: pitch rate state" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_n" valueReference="36" description="Nominal model: yaw angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="dpsi_n" valueReference="37" description="Nominal model: yaw rate state" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_n" valueReference="38" description="Nominal model: altitude" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="dz_n" valueReference="39" description="Nominal model: vertical velocity state" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="s1" valueReference="40" description="Nominal sliding variable s = c*e + e&apos; of the roll channel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="s2" valueReference="41" description="Nominal sliding variable s = c*e + e&apos; of the pitch channel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="s3" valueReference="42" description="Nominal sliding variable s = c*e + e&apos; of the yaw channel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="s4" valueReference="43" description="Nominal sliding variable s = c*e + e&apos; of the altitude channel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta1" valueReference="44" description="Actual-system sliding variable delta of the roll channel (traditional SMC: its surface on the plant)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta2" valueReference="45" description="Actual-system sliding variable delta of the pitch channel (traditional SMC: its surface on the plant)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta3" valueReference="46" description="Actual-system sliding variable delta of the yaw channel (traditional SMC: its surface on the plant)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta4" valueReference="47" description="Actual-system sliding variable delta of the altitude channel (traditional SMC: its surface on the plant)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="K1" valueReference="48" description="Scheduled switching gain K(x) of the roll channel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="K2" valueReference="49" description="Scheduled switching gain K(x) of the pitch channel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="K3" valueReference="50" description="Scheduled switching gain K(x) of the yaw channel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="K4" valueReference="51" description="Scheduled switching gain K(x) of the altitude channel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode" valueReference="52" description="Control law: 0 traditional SMC on the plant, 1 gain-scheduled SMC without observer, 2 NDOSMC" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="switching" valueReference="53" description="Realisation of sgn: 0 sign function, 1 boundary layer sat(x/width)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="use_external_reference" valueReference="54" description="Track the reference inputs *_ref_ext instead of the paper&apos;s reference" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="predict_stale_samples" valueReference="55" description="When the measurement is older than the controller time (Jacobi masters), predict it forward by its age" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="c1" valueReference="56" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="1e-12" start="30.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c2" valueReference="57" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="1e-12" start="30.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c3" valueReference="58" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="1e-12" start="30.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c4" valueReference="59" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="1e-12" start="30.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k1" valueReference="60" description="Proportional reaching gain k of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="5.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k2" valueReference="61" description="Proportional reaching gain k of the nominal SMC, eq. 13 (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="5.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k3" valueReference="62" description="Proportional reaching gain k of the nominal SMC, eq. 13 (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="5.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k4" valueReference="63" description="Proportional reaching gain k of the nominal SMC, eq. 13 (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="5.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="eta1" valueReference="64" description="Switching gain eta of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="eta2" valueReference="65" description="Switching gain eta of the nominal SMC, eq. 13 (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="eta3" valueReference="66" description="Switching gain eta of the nominal SMC, eq. 13 (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="1.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="eta4" valueReference="67" description="Switching gain eta of the nominal SMC, eq. 13 (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="lambda1" valueReference="68" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="600.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="lambda2" valueReference="69" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="600.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="lambda3" valueReference="70" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="600.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="lambda4" valueReference="71" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="600.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="h1" valueReference="72" description="Observer gain h, eq. 24-25 (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="h2" valueReference="73" description="Observer gain h, eq. 24-25 (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="h3" valueReference="74" description="Observer gain h, eq. 24-25 (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="h4" valueReference="75" description="Observer gain h, eq. 24-25 (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="boundary1" valueReference="76" description="Boundary-layer width on delta (switching = 1) (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="boundary2" valueReference="77" description="Boundary-layer width on delta (switching = 1) (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="boundary3" valueReference="78" description="Boundary-layer width on delta (switching = 1) (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="boundary4" valueReference="79" description="Boundary-layer width on delta (switching = 1) (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="nominal_boundary1" valueReference="80" description="Boundary-layer width on the nominal s (switching = 1) (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="nominal_boundary2" valueReference="81" description="Boundary-layer width on the nominal s (switching = 1) (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="nominal_boundary3" valueReference="82" description="Boundary-layer width on the nominal s (switching = 1) (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="nominal_boundary4" valueReference="83" description="Boundary-layer width on the nominal s (switching = 1) (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_switching_slope1" valueReference="84" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="200.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_switching_slope2" valueReference="85" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="200.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_switching_slope3" valueReference="86" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="200.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_switching_slope4" valueReference="87" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="200.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rho1" valueReference="88" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="0.99" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="rho2" valueReference="89" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="0.99" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="rho3" valueReference="90" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="0.99" start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="rho4" valueReference="91" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="0.99" start="0.07"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_error_bound1" valueReference="92" description="Bound of the observer error |d - d_hat| for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_error_bound2" valueReference="93" description="Bound of the observer error |d - d_hat| for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_error_bound3" valueReference="94" description="Bound of the observer error |d - d_hat| for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer_error_bound4" valueReference="95" description="Bound of the observer error |d - d_hat| for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="mismatched_bound1" valueReference="96" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="mismatched_bound2" valueReference="97" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="mismatched_bound3" valueReference="98" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="mismatched_bound4" valueReference="99" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="matched_bound1" valueReference="100" description="Bound D* of the matched disturbance for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="matched_bound2" valueReference="101" description="Bound D* of the matched disturbance for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="matched_bound3" valueReference="102" description="Bound D* of the matched disturbance for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="matched_bound4" valueReference="103" description="Bound D* of the matched disturbance for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="epsilon1" valueReference="104" description="Margin epsilon added to the scheduled gain K(x) (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="epsilon2" valueReference="105" description="Margin epsilon added to the scheduled gain K(x) (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="epsilon3" valueReference="106" description="Margin epsilon added to the scheduled gain K(x) (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="epsilon4" valueReference="107" description="Margin epsilon added to the scheduled gain K(x) (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="m" valueReference="108" description="Nominal mass of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-12" start="0.18"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="109" description="Gravitational acceleration of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="Jr" valueReference="110" description="Nominal rotor inertia of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="6.5e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ixx" valueReference="111" description="Nominal moment of inertia about x of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-12" start="0.00025"/>
+    </ScalarVariable>
+    <ScalarVariable name="Iyy" valueReference="112" description="Nominal moment of inertia about y of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-12" start="0.000232"/>
+    </ScalarVariable>
+    <ScalarVariable name="Izz" valueReference="113" description="Nominal moment of inertia about z of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-12" start="0.000373"/>
+    </ScalarVariable>
+    <ScalarVariable name="l" valueReference="114" description="Nominal arm length of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1e-12" start="0.225"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_r" valueReference="115" description="Relative rotor speed assumed by the nominal model of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="nominal_max_step" valueReference="116" description="Largest RK4 sub-step of the nominal model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-7" max="1.0" start="0.001"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="29" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="30" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="31" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="32" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="42" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="43" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="44" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,408 @@
+//! The `NdoSmcController` FMU: the controller of [`crate::control`] behind the variable
+//! table of [`variables`].
+
+pub mod variables;
+
+use crate::control::{
+    ControlOutput, ControllerConfig, Mode, NdoSmc, ReferenceSample, SwitchingLaw, paper_reference,
+};
+use crate::fmi::model::{Model, StateReader, StateWriter, StepError};
+use crate::fmi::spec::ModelInfo;
+use crate::physics::State;
+use variables::vr;
+
+/// Design decisions of the controller, for `documentation/index.html`.
+pub const NOTES_HTML: &str = include_str!("notes.html");
+
+/// State of one `NdoSmcController` instance.
+#[derive(Clone, Debug)]
+pub struct ControllerFmu {
+    /// Parameters as set; copied into the controller at initialization.
+    config: ControllerConfig,
+    /// The measured plant state, as last set.
+    measured: State,
+    /// The external reference, as last set.
+    external_reference: ReferenceSample,
+    /// The controller, from initialization on.
+    controller: Option<NdoSmc>,
+    /// The outputs for the current time.
+    output: ControlOutput,
+}
+
+fn empty_output(config: &ControllerConfig) -> ControlOutput {
+    ControlOutput {
+        u: [0.0, 0.0, 0.0, config.airframe.hover_thrust()],
+        d_hat: [0.0; 4],
+        reference: paper_reference(0.0),
+        nominal: State::zeros(),
+        s: [0.0; 4],
+        delta: [0.0; 4],
+        gain: [0.0; 4],
+        sample_age: 0.0,
+    }
+}
+
+impl ControllerFmu {
+    /// The controller's parameters as currently set.
+    pub fn config(&self) -> &ControllerConfig {
+        &self.config
+    }
+
+    fn controller_mut(&mut self) -> Result<&mut NdoSmc, String> {
+        let controller = self
+            .controller
+            .as_mut()
+            .ok_or_else(|| "the controller is not initialized".to_string())?;
+        controller.set_measurement(&self.measured);
+        controller.set_external_reference(&self.external_reference);
+        Ok(controller)
+    }
+
+    fn per_channel(&mut self, r: u32, first: u32) -> Option<&mut f64> {
+        let k = r.checked_sub(first)? as usize;
+        let c = &mut self.config;
+        let b = &mut c.bounds;
+        let array = match first {
+            vr::C1 => &mut c.c,
+            vr::K_GAIN1 => &mut c.k,
+            vr::ETA1 => &mut c.eta,
+            vr::LAMBDA1 => &mut c.lambda,
+            vr::H1 => &mut c.h,
+            vr::BOUNDARY1 => &mut c.boundary,
+            vr::NOMINAL_BOUNDARY1 => &mut c.nominal_boundary,
+            vr::MAX_SWITCHING_SLOPE1 => &mut c.max_switching_slope,
+            vr::RHO1 => &mut b.parameter_relative,
+            vr::OBSERVER_ERROR_BOUND1 => &mut b.observer_error,
+            vr::MISMATCHED_BOUND1 => &mut b.mismatched,
+            vr::MATCHED_BOUND1 => &mut b.matched,
+            vr::EPSILON1 => &mut b.epsilon,
+            _ => return None,
+        };
+        array.get_mut(k)
+    }
+
+    /// The parameter arrays of four channels each, by the value reference of channel 1.
+    const GAIN_ARRAYS: [u32; 13] = [
+        vr::C1,
+        vr::K_GAIN1,
+        vr::ETA1,
+        vr::LAMBDA1,
+        vr::H1,
+        vr::BOUNDARY1,
+        vr::NOMINAL_BOUNDARY1,
+        vr::MAX_SWITCHING_SLOPE1,
+        vr::RHO1,
+        vr::OBSERVER_ERROR_BOUND1,
+        vr::MISMATCHED_BOUND1,
+        vr::MATCHED_BOUND1,
+        vr::EPSILON1,
+    ];
+
+    fn gain_slot(&mut self, r: u32) -> Option<&mut f64> {
+        let first = Self::GAIN_ARRAYS
+            .iter()
+            .copied()
+            .find(|&first| (first..first + 4).contains(&r))?;
+        self.per_channel(r, first)
+    }
+
+    fn airframe_slot(&mut self, r: u32) -> Option<&mut f64> {
+        let a = &mut self.config.airframe;
+        Some(match r {
+            vr::M => &mut a.m,
+            vr::G => &mut a.g,
+            vr::JR => &mut a.jr,
+            vr::IXX => &mut a.ixx,
+            vr::IYY => &mut a.iyy,
+            vr::IZZ => &mut a.izz,
+            vr::L => &mut a.l,
+            vr::OMEGA_R => &mut a.omega_r,
+            vr::NOMINAL_MAX_STEP => &mut self.config.nominal_max_step,
+            _ => return None,
+        })
+    }
+
+    fn input_slot(&mut self, r: u32) -> Option<&mut f64> {
+        match r {
+            vr::PHI..=vr::DZ => self.measured.get_mut((r - vr::PHI) as usize),
+            vr::PHI_REF_EXT..=vr::Z_REF_EXT_DD => {
+                let k = (r - vr::PHI_REF_EXT) as usize;
+                let (channel, order) = (k / 3, k % 3);
+                let reference = &mut self.external_reference;
+                let array = match order {
+                    0 => &mut reference.value,
+                    1 => &mut reference.rate,
+                    _ => &mut reference.accel,
+                };
+                array.get_mut(channel)
+            }
+            _ => None,
+        }
+    }
+
+    /// The storage of a Real input or parameter.
+    fn slot(&mut self, r: u32) -> Option<&mut f64> {
+        if (vr::PHI..=vr::Z_REF_EXT_DD).contains(&r) {
+            self.input_slot(r)
+        } else if (vr::C1..=vr::EPSILON4).contains(&r) {
+            self.gain_slot(r)
+        } else {
+            self.airframe_slot(r)
+        }
+    }
+
+    fn output_value(&self, r: u32) -> Option<f64> {
+        let o = &self.output;
+        let at = |array: &[f64; 4], first: u32| array.get((r - first) as usize).copied();
+        match r {
+            vr::U1..=vr::U4 => at(&o.u, vr::U1),
+            vr::D_HAT1..=vr::D_HAT4 => at(&o.d_hat, vr::D_HAT1),
+            vr::PHI_REF..=vr::Z_REF => at(&o.reference.value, vr::PHI_REF),
+            vr::PHI_N..=vr::DZ_N => o.nominal.get((r - vr::PHI_N) as usize).copied(),
+            vr::S1..=vr::S4 => at(&o.s, vr::S1),
+            vr::DELTA1..=vr::DELTA4 => at(&o.delta, vr::DELTA1),
+            vr::K1..=vr::K4 => at(&o.gain, vr::K1),
+            _ => None,
+        }
+    }
+}
+
+impl Model for ControllerFmu {
+    const INFO: &'static ModelInfo = &variables::INFO;
+    const GUID: &'static str = env!("NDOSMCCONTROLLER_GUID");
+
+    fn new() -> Self {
+        let config = ControllerConfig::default();
+        Self {
+            output: empty_output(&config),
+            config,
+            measured: State::zeros(),
+            external_reference: ReferenceSample::default(),
+            controller: None,
+        }
+    }
+
+    fn get_real(&self, r: u32) -> f64 {
+        if let Some(value) = self.output_value(r) {
+            return value;
+        }
+        // The slot look-ups are written once, for `&mut`; a read of an input or parameter
+        // goes through a copy of them (rare: the outputs above are the hot path).
+        let mut probe = Self {
+            config: self.config,
+            measured: self.measured,
+            external_reference: self.external_reference,
+            controller: None,
+            output: self.output,
+        };
+        probe.slot(r).copied().unwrap_or(f64::NAN)
+    }
+
+    fn set_real(&mut self, r: u32, value: f64) {
+        if let Some(slot) = self.slot(r) {
+            *slot = value;
+        }
+    }
+
+    fn get_integer(&self, r: u32) -> i32 {
+        match r {
+            vr::MODE => self.config.mode.index(),
+            vr::SWITCHING => self.config.switching.index(),
+            _ => 0,
+        }
+    }
+
+    fn set_integer(&mut self, r: u32, value: i32) {
+        // The table's ranges guarantee a valid index.
+        match r {
+            vr::MODE => self.config.mode = Mode::from_index(value).unwrap_or(self.config.mode),
+            vr::SWITCHING => {
+                self.config.switching =
+                    SwitchingLaw::from_index(value).unwrap_or(self.config.switching)
+            }
+            _ => {}
+        }
+    }
+
+    fn get_boolean(&self, r: u32) -> bool {
+        match r {
+            vr::USE_EXTERNAL_REFERENCE => self.config.use_external_reference,
+            vr::PREDICT_STALE_SAMPLES => self.config.predict_stale_samples,
+            _ => false,
+        }
+    }
+
+    fn set_boolean(&mut self, r: u32, value: bool) {
+        match r {
+            vr::USE_EXTERNAL_REFERENCE => self.config.use_external_reference = value,
+            vr::PREDICT_STALE_SAMPLES => self.config.predict_stale_samples = value,
+            _ => {}
+        }
+    }
+
+    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+        let mut controller = NdoSmc::new(self.config).map_err(|e| e.to_string())?;
+        controller
+            .initialize(start_time, &self.measured)
+            .map_err(|e| e.to_string())?;
+        self.controller = Some(controller);
+        self.update_outputs(start_time)
+    }
+
+    fn update_outputs(&mut self, time: f64) -> Result<(), String> {
+        let output = self
+            .controller_mut()?
+            .output(time)
+            .map_err(|e| format!("cannot compute the control at t = {time} s: {e}"))?;
+        self.output = output;
+        Ok(())
+    }
+
+    fn do_step(&mut self, time: f64, step: f64) -> Result<(), StepError> {
+        let controller = self.controller_mut().map_err(StepError::Error)?;
+        controller
+            .advance(time, step)
+            .map_err(|e| StepError::Discard(format!("the controller cannot advance: {e}")))
+    }
+
+    fn save(&self, out: &mut StateWriter) {
+        let mut values = Vec::new();
+        let controller = self
+            .controller
+            .clone()
+            .or_else(|| NdoSmc::new(self.config).ok());
+        out.bool(self.controller.is_some());
+        if let Some(controller) = controller {
+            controller.save(&mut values);
+        }
+        out.i32(values.len() as i32);
+        out.f64s(&values);
+        // The parameters as set, which may differ from the running controller's before a
+        // reset, and the inputs and outputs as last seen.
+        let mut config = Vec::new();
+        if let Ok(probe) = NdoSmc::new(self.config) {
+            probe.save(&mut config);
+        }
+        out.i32(config.len() as i32);
+        out.f64s(&config);
+        out.f64s(self.measured.as_slice());
+        for part in [
+            &self.external_reference.value,
+            &self.external_reference.rate,
+            &self.external_reference.accel,
+        ] {
+            out.f64s(part);
+        }
+        let o = &self.output;
+        for part in [&o.u, &o.d_hat, &o.s, &o.delta, &o.gain] {
+            out.f64s(part);
+        }
+        for part in [&o.reference.value, &o.reference.rate, &o.reference.accel] {
+            out.f64s(part);
+        }
+        out.f64s(o.nominal.as_slice());
+        out.f64(o.sample_age);
+    }
+
+    fn load(&mut self, input: &mut StateReader<'_>) -> Result<(), String> {
+        let read_block = |input: &mut StateReader<'_>| -> Result<Vec<f64>, String> {
+            let n = usize::try_from(input.i32()?).map_err(|_| "bad block length".to_string())?;
+            let mut values = vec![0.0; n];
+            input.f64s(&mut values)?;
+            Ok(values)
+        };
+        let initialized = input.bool()?;
+        let running = read_block(input)?;
+        let params = read_block(input)?;
+        let controller = NdoSmc::load(&running).map_err(|e| e.to_string())?;
+        self.controller = initialized.then_some(controller);
+        self.config = *NdoSmc::load(&params).map_err(|e| e.to_string())?.config();
+        input.f64s(self.measured.as_mut_slice())?;
+        let r = &mut self.external_reference;
+        input.f64s(&mut r.value)?;
+        input.f64s(&mut r.rate)?;
+        input.f64s(&mut r.accel)?;
+        let o = &mut self.output;
+        input.f64s(&mut o.u)?;
+        input.f64s(&mut o.d_hat)?;
+        input.f64s(&mut o.s)?;
+        input.f64s(&mut o.delta)?;
+        input.f64s(&mut o.gain)?;
+        input.f64s(&mut o.reference.value)?;
+        input.f64s(&mut o.reference.rate)?;
+        input.f64s(&mut o.reference.accel)?;
+        input.f64s(o.nominal.as_mut_slice())?;
+        o.sample_age = input.f64()?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::spec::{Causality, Start};
+
+    fn with_start_values() -> ControllerFmu {
+        let mut model = ControllerFmu::new();
+        for v in variables::VARIABLES {
+            match v.start {
+                Start::Real(Some(x)) => model.set_real(v.vr, x),
+                Start::Integer(Some(x)) => model.set_integer(v.vr, x),
+                Start::Boolean(Some(x)) => model.set_boolean(v.vr, x),
+                _ => {}
+            }
+        }
+        model
+    }
+
+    #[test]
+    fn value_references_are_table_positions() {
+        for (index, v) in variables::VARIABLES.iter().enumerate() {
+            assert_eq!(v.vr as usize, index, "{}", v.name);
+        }
+    }
+
+    #[test]
+    fn table_start_values_are_the_default_tuning() {
+        assert_eq!(with_start_values().config, ControllerConfig::default());
+    }
+
+    #[test]
+    fn every_settable_variable_is_stored_and_read_back() {
+        let mut model = ControllerFmu::new();
+        for v in variables::VARIABLES {
+            if !matches!(v.causality, Causality::Input | Causality::Parameter) {
+                continue;
+            }
+            match v.start {
+                Start::Real(_) => {
+                    let probe = 0.5f64.clamp(v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
+                    model.set_real(v.vr, probe);
+                    assert_eq!(model.get_real(v.vr), probe, "{} is not stored", v.name);
+                }
+                Start::Integer(_) => {
+                    model.set_integer(v.vr, 0);
+                    assert_eq!(model.get_integer(v.vr), 0, "{}", v.name);
+                }
+                Start::Boolean(_) => {
+                    model.set_boolean(v.vr, true);
+                    assert!(model.get_boolean(v.vr), "{}", v.name);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn every_output_is_mapped() {
+        let model = ControllerFmu::new();
+        for v in variables::VARIABLES {
+            if v.causality == Causality::Output {
+                assert!(
+                    model.output_value(v.vr).is_some(),
+                    "{} is not mapped",
+                    v.name
+                );
+            }
+        }
+    }
+}
