@@ -10,6 +10,8 @@
 //! - [`models`]: the two FMU models, each a table of variables plus the glue between that
 //!   table and the physics or control code.
 
+#![warn(missing_docs)]
+
 pub mod control;
 pub mod fmi;
 pub mod models;

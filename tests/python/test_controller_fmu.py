@@ -50,7 +50,8 @@ def test_fmutool_check_passes(controller_fmu: Path) -> None:
 def test_held_measurement_gives_finite_outputs(controller_fmu: Path, mode: int) -> None:
     held = {"phi": 0.05, "dphi": 0.0, "theta": -0.02, "dtheta": 0.1, "psi": 0.1, "dpsi": 0.0}
     held |= {"z": 1.9, "dz": 0.0}
-    dtype = [("time", np.float64)] + [(n, np.float64) for n in MEASUREMENT_NAMES]
+    ext = [f"{ch}_ref_ext{sfx}" for ch in ("phi", "theta", "psi", "z") for sfx in ("", "_d", "_dd")]
+    dtype = [("time", np.float64)] + [(n, np.float64) for n in (*MEASUREMENT_NAMES, *ext)]
     table = np.zeros(2, dtype=dtype)
     table["time"] = [0.0, 10.0]
     for n, x in held.items():

@@ -19,8 +19,8 @@ QUIET = {"dist_enabled": False, "inertia_enabled": False}
 
 
 def _inputs(stop: float, **values: float) -> np.ndarray:
-    """A constant input table of the four controls (zeros unless given)."""
-    names = list(CONTROL_NAMES)
+    """A constant input table of the four controls and ``d*_ext`` (zeros unless given)."""
+    names = [*CONTROL_NAMES, "d1_ext", "d2_ext", "d3_ext", "d4_ext"]
     dtype = [("time", np.float64)] + [(n, np.float64) for n in names]
     table = np.zeros(2, dtype=dtype)
     table["time"] = [0.0, stop]
@@ -101,7 +101,8 @@ def test_free_fall(plant_fmu: Path, plant_info: FmuInfo) -> None:
 
 
 def test_hover_at_default_thrust_stays_at_rest(plant_fmu: Path) -> None:
-    res = _simulate(plant_fmu, 20.0, QUIET)  # no input: U4 keeps its start value m*g
+    # no input table (fmpy warns about each input): U4 keeps its start value m*g
+    res = _simulate(plant_fmu, 20.0, QUIET)
     for n in MEASUREMENT_NAMES:
         assert np.max(np.abs(res[n])) < 1e-9, n
 
@@ -119,7 +120,8 @@ def test_constant_roll_input_is_a_parabola(plant_fmu: Path, plant_info: FmuInfo)
 
 
 def test_disturbance_outputs_follow_eq_37(plant_fmu: Path, plant_info: FmuInfo) -> None:
-    res = _simulate(plant_fmu, 10.0, {"inertia_enabled": False})
+    hover = plant_info.start("m") * plant_info.start("g")
+    res = _simulate(plant_fmu, 10.0, {"inertia_enabled": False}, _inputs(10.0, U4=hover))
     t = res["time"]
     onset, omega = plant_info.start("dist_onset"), plant_info.start("dist_omega")
     assert (onset, omega) == (6.0, 0.4)
@@ -134,7 +136,8 @@ def test_disturbance_outputs_follow_eq_37(plant_fmu: Path, plant_info: FmuInfo) 
 
 
 def test_smooth_start_mode(plant_fmu: Path) -> None:
-    res = _simulate(plant_fmu, 8.0, {"inertia_enabled": False, "dist_smooth_start": True})
+    start = {"inertia_enabled": False, "dist_smooth_start": True}
+    res = _simulate(plant_fmu, 8.0, start, _inputs(8.0, U4=0.18 * 9.81))
     t = res["time"]
     expected = np.where(t >= 6.0, 1.5 * np.sin(0.4 * (t - 6.0)), 0.0)
     np.testing.assert_allclose(res["d3"], expected, rtol=0, atol=1e-12)

@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import csv
 import ctypes
+import itertools
 import math
 import shutil
 import sys
@@ -142,12 +143,18 @@ class _Side:
     slave: FMU2Slave | None = None
 
 
-def _time_grid(start: float, stop: float, step: float, accumulate: bool) -> list[float]:
-    """Communication points ``t_0 .. t_n``.
+def _time_grid(
+    start: float, stop: float, step: float, accumulate: bool
+) -> tuple[list[float], list[float]]:
+    """Communication points ``t_0 .. t_n`` and the step sizes passed to ``doStep``.
 
-    ``accumulate=False``: ``t_k = start + k*step`` with a shortened last step if
-    ``stop - start`` is not a multiple of ``step`` (within 1e-9 relative).
-    ``accumulate=True``: fmpy.ssp's ``while time < stop: ... time += step``.
+    ``accumulate=False``: ``t_k = start + k*step`` with every step size exactly ``step``,
+    except a shortened last step if ``stop - start`` is not a multiple of ``step`` (within
+    1e-9 relative). When ``start`` and ``step`` are whole numbers of nanoseconds the points
+    are computed as libcosim's integer-nanosecond clock does, ``(start_ns + k*step_ns)/1e9``
+    (the correctly rounded decimal times: ``9*0.001`` is not ``0.009``, ``9e6/1e9`` is), and
+    the step sizes as ``t_{k+1} - t_k`` (libcosim's ``to_double_duration``).
+    ``accumulate=True``: fmpy.ssp's ``while time < stop: doStep(time, step); time += step``.
     """
     if step <= 0 or stop <= start:
         raise ValueError(f"need step > 0 and stop > start, got step={step}, [{start}, {stop}]")
@@ -157,12 +164,26 @@ def _time_grid(start: float, stop: float, step: float, accumulate: bool) -> list
         while t < stop:
             t += step
             times.append(t)
-        return times
+        return times, [step] * (len(times) - 1)
     span = (stop - start) / step
     n = max(1, math.ceil(span - 1e-9))
-    times = [start + k * step for k in range(n)]
-    times.append(stop)
-    return times
+    step_ns, start_ns = round(step * 1e9), round(start * 1e9)
+    if (
+        step_ns > 0
+        and abs(step_ns - step * 1e9) <= 1e-6 * step_ns
+        and abs(start_ns - start * 1e9) <= 1e-3
+    ):
+        times = [(start_ns + k * step_ns) / 1e9 for k in range(n + 1)]
+        if abs(span - n) > 1e-9 * max(1.0, span):  # partial last step
+            times[-1] = stop
+        # libcosim's to_double_duration: t_{k+1} - t_k in double, so that t_k + h_k = t_{k+1}
+        return times, [b - a for a, b in itertools.pairwise(times)]
+    times = [start + k * step for k in range(n + 1)]
+    steps = [step] * n
+    if abs(span - n) > 1e-9 * max(1.0, span):  # partial last step
+        times[-1] = stop
+        steps[-1] = stop - times[-2]
+    return times, steps
 
 
 class ClosedLoopMaster:
@@ -316,7 +337,7 @@ class ClosedLoopMaster:
             raise ValueError(f"unknown order {order!r}")
         if initial_inputs not in ("exchange", "start", "zero"):
             raise ValueError(f"unknown initial_inputs {initial_inputs!r}")
-        times = _time_grid(start, stop, step, accumulate=fmpy_ssp_compat)
+        times, steps = _time_grid(start, stop, step, accumulate=fmpy_ssp_compat)
         n_steps = len(times) - 1
 
         p_names, p_vrs, c_names, c_vrs = self._resolve_record(record)
@@ -379,7 +400,7 @@ class ClosedLoopMaster:
             first = True
             for k in range(n_steps):
                 t = times[k]
-                h = times[k + 1] - t
+                h = steps[k]
                 if jacobi:
                     if not first:
                         p_set(pc, p_in_arr, n_u, u)

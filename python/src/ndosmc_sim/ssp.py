@@ -262,7 +262,8 @@ def run_ssp_libcosim(
             if missing:
                 raise KeyError(f"libcosim: no Real variable(s) {missing}")
         data = np.empty((n_steps, len(columns)))
-        time = start + np.arange(1, n_steps + 1) * (step_ns * 1e-9)
+        start_ns = round(start * 1e9)
+        time = (start_ns + np.arange(1, n_steps + 1) * step_ns) / 1e9  # libcosim's clock
         for k in range(n_steps):
             if not execution.step():
                 raise RuntimeError(f"libcosim step {k} failed: {execution.status()}")
