@@ -8,5 +8,6 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/setup.sh
 out="${1:-$root/out}"
+"$root/.venv/bin/ndosmc" ssp --out "$root/dist/QuadrotorNDOSMC.ssp"
 "$root/.venv/bin/ndosmc" paper --out "$out"
 echo "run-paper: results in $out (metrics.md, figures, CSV)"
