@@ -554,7 +554,8 @@ pub unsafe fn set_fmu_state<M: Model>(
     }
 }
 
-/// `fmi2FreeFMUstate`: frees `*state` and sets it to NULL; NULL is accepted.
+/// `fmi2FreeFMUstate`: frees `*state` and sets it to NULL; NULL is accepted. Allowed in
+/// every phase, Fatal included, so that a master can always release its memory.
 pub unsafe fn free_fmu_state<M: Model>(
     c: sys::fmi2Component,
     state: *mut sys::fmi2FMUstate,
@@ -562,9 +563,6 @@ pub unsafe fn free_fmu_state<M: Model>(
     const F: &str = "fmi2FreeFMUstate";
     unsafe {
         with_instance::<M>(c, F, |inst| {
-            if let Err(status) = inst.require_state_use(F) {
-                return status;
-            }
             if state.is_null() || (*state).is_null() {
                 return Status::Ok;
             }

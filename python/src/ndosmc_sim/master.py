@@ -22,8 +22,18 @@ Row ``k`` of the result holds, at ``t_k``: the plant outputs ``x(t_k)`` and the 
 outputs that the plant receives over ``[t_k, t_k + h]``.
 
 Performance: value-reference arrays and ctypes value buffers are built once per run; each step
-makes four batched get/set calls and two ``doStep`` calls straight into the FMUs' C functions
-(fmpy's status-checking wrappers) and one numpy row copy into a preallocated 2-D array.
+makes four batched get/set calls and two ``doStep`` calls and one numpy row copy into a
+preallocated 2-D array, with no per-step allocation. By default (``fmi_calls="direct"``) the
+calls go straight to the FMUs' C functions through ctypes prototypes built once per run with
+pre-converted arguments (``byref`` arrays, ``c_size_t`` counts), and the status is checked
+inline; ``fmi_calls="fmpy"`` goes through fmpy's ``FMU2Slave.fmi2*`` wrappers instead (which
+convert every argument through ``argtypes`` and re-check the status in Python: about twice the
+per-call overhead, see ``ndosmc bench``).
+
+Hooks: ``measurement_transform(t, x)`` replaces the measurement the controller receives (e.g.
+sensor noise, see :func:`gaussian_noise`); the result records the true plant outputs.
+``on_log(instance, status, category, message)`` receives the FMUs' log messages of a run
+(else fmpy prints them).
 """
 
 from __future__ import annotations
@@ -34,14 +44,22 @@ import itertools
 import math
 import shutil
 import sys
-from collections.abc import Iterable, Mapping, Sequence
+import threading
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
-from fmpy import extract
-from fmpy.fmi2 import FMU2Slave
+from fmpy import calloc, extract, free
+from fmpy.fmi1 import FMICallException, printLogMessage
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
 
 from ndosmc_sim import paths
 from ndosmc_sim.fmu import (
@@ -55,6 +73,128 @@ from ndosmc_sim.fmu import (
 
 Order = Literal["gauss-seidel", "jacobi"]
 InitialInputs = Literal["exchange", "start", "zero"]
+FmiCalls = Literal["direct", "fmpy"]
+#: ``measurement_transform(t, x) -> x_seen``: ``x`` is a read-only view of the 8 measured values.
+MeasurementTransform = Callable[[float, np.ndarray], np.ndarray]
+#: ``on_log(instance_name, status, category, message)``.
+LogHandler = Callable[[str, int, str, str], None]
+
+_FMI2_WARNING = 1
+_STATUS_NAMES = ("OK", "Warning", "Discard", "Error", "Fatal", "Pending")
+
+
+def gaussian_noise(
+    sigma: float | Sequence[float], rng: np.random.Generator | int | None = None
+) -> MeasurementTransform:
+    """A measurement transform adding independent ``N(0, sigma_i^2)`` noise to each value.
+
+    ``sigma`` is one value for all eight measured states or eight values in measurement order
+    (``phi dphi theta dtheta psi dpsi z dz``). ``rng`` is a numpy ``Generator`` or a seed;
+    each call draws one vector into a preallocated buffer.
+    """
+    gen = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
+    sig = np.broadcast_to(np.asarray(sigma, dtype=float), (len(MEASUREMENT_NAMES),)).copy()
+    if np.any(sig < 0) or not np.all(np.isfinite(sig)):
+        raise ValueError(f"noise sigma must be finite and >= 0, got {sigma!r}")
+    out = np.empty(len(MEASUREMENT_NAMES))
+
+    def transform(t: float, x: np.ndarray) -> np.ndarray:
+        del t
+        gen.standard_normal(out=out)
+        np.multiply(out, sig, out=out)
+        np.add(out, x, out=out)
+        return out
+
+    return transform
+
+
+class _LogDispatch:
+    """One process-wide fmi2 logger behind fmpy's variadic-formatting proxy.
+
+    fmpy's ``addLoggerProxy`` keeps a single (process-global) Python target, so the master
+    registers one persistent logger that forwards to the handler of the run in progress on
+    the calling thread and otherwise prints like fmpy's default logger.
+    """
+
+    _lock = threading.Lock()
+    _callbacks: fmi2CallbackFunctions | None = None
+    _local = threading.local()
+
+    @classmethod
+    def _log(cls, env: int, instance: bytes, status: int, category: bytes, message: bytes) -> None:
+        handler = getattr(cls._local, "handler", None)
+        if handler is None:
+            printLogMessage(env, instance, status, category, message)
+            return
+
+        def text(b: bytes | None) -> str:
+            return b.decode("utf-8", "replace") if b else ""
+
+        handler(text(instance), int(status), text(category), text(message))
+
+    @classmethod
+    def callbacks(cls) -> fmi2CallbackFunctions:
+        """The shared callback struct (created and registered with fmpy's proxy once)."""
+        with cls._lock:
+            if cls._callbacks is None:
+                from fmpy.logging import addLoggerProxy
+
+                cb = fmi2CallbackFunctions()
+                cb.logger = fmi2CallbackLoggerTYPE(cls._log)
+                cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+                cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+                addLoggerProxy(ctypes.byref(cb))
+                cls._callbacks = cb
+            return cls._callbacks
+
+    @classmethod
+    def set_handler(cls, handler: LogHandler | None) -> None:
+        """Route this thread's messages to ``handler`` (``None``: print them)."""
+        cls._local.handler = handler
+
+
+class _Calls:
+    """The FMI functions of one instance as used in the step loop, called as ``f(*args)``."""
+
+    def __init__(self, slave: FMU2Slave, mode: FmiCalls) -> None:
+        if mode not in ("direct", "fmpy"):
+            raise ValueError(f"unknown fmi_calls {mode!r}")
+        self.slave = slave
+        functions = getattr(slave, "_functions", None) if mode == "direct" else None
+        if not isinstance(functions, dict):  # "fmpy", or not fmpy 0.3.x: its wrappers
+            self.component: Any = slave.component
+            self.get_real: Callable[..., int] = slave.fmi2GetReal
+            self.set_real: Callable[..., int] = slave.fmi2SetReal
+            self.do_step: Callable[..., int] = slave.fmi2DoStep
+            self.by_ref: Callable[[Any], Any] = lambda array: array
+            self.count: Callable[[int], Any] = int
+            return
+
+        def address(name: str) -> int:
+            return ctypes.cast(functions[name], ctypes.c_void_p).value or 0
+
+        # Prototypes without argtypes: every argument is passed pre-converted.
+        bare = ctypes.CFUNCTYPE(ctypes.c_int)
+        self.component = ctypes.c_void_p(slave.component)
+        self.get_real = bare(address("fmi2GetReal"))
+        self.set_real = bare(address("fmi2SetReal"))
+        step_t = ctypes.CFUNCTYPE(
+            ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int
+        )
+        self.do_step = step_t(address("fmi2DoStep"))
+        self.by_ref = ctypes.byref
+        self.count = ctypes.c_size_t
+
+
+def _fail(role: str, function: str, status: int, t: float) -> None:
+    """Raise fmpy's ``FMICallException`` for the failed call ``function`` of ``role``."""
+    raise FMICallException(function=f"{role} {function} at t = {t:.9g} s", status=status)
+
+
+def _check(status: int, function: str, role: str, t: float) -> None:
+    """:func:`_fail` if ``status`` is worse than ``fmi2Warning``."""
+    if status > _FMI2_WARNING:
+        _fail(role, function, status, t)
 
 
 @dataclass
@@ -90,7 +230,7 @@ class CoSimResult:
 
     def get(self, name: str, default: np.ndarray | None = None) -> np.ndarray | None:
         """Column ``name`` or ``default``."""
-        return self.get(name, default)
+        return self[name] if name in self else default  # noqa: SIM401 (this is get)
 
     def window(self, t0: float, t1: float) -> CoSimResult:
         """The samples with ``t0 <= time <= t1``."""
@@ -279,7 +419,12 @@ class ClosedLoopMaster:
 
     # -- running --------------------------------------------------------------------------
     def _instantiate(
-        self, side: _Side, start: float, stop: float | None, params: Mapping[str, ParamValue]
+        self,
+        side: _Side,
+        start: float,
+        stop: float | None,
+        params: Mapping[str, ParamValue],
+        capture_log: bool = False,
     ) -> FMU2Slave:
         md = side.info.md
         slave = FMU2Slave(
@@ -288,7 +433,7 @@ class ClosedLoopMaster:
             modelIdentifier=md.coSimulation.modelIdentifier,
             instanceName=side.role,
         )
-        slave.instantiate()
+        slave.instantiate(callbacks=_LogDispatch.callbacks() if capture_log else None)
         side.slave = slave
         slave.setupExperiment(startTime=start, stopTime=stop)
         if params:
@@ -310,6 +455,9 @@ class ClosedLoopMaster:
         initial_inputs: InitialInputs = "exchange",
         progress: bool | None = None,
         fmpy_ssp_compat: bool = False,
+        measurement_transform: MeasurementTransform | None = None,
+        on_log: LogHandler | None = None,
+        fmi_calls: FmiCalls = "direct",
     ) -> CoSimResult:
         """Run the closed loop from ``start`` to ``stop`` with communication step ``step``.
 
@@ -330,6 +478,19 @@ class ClosedLoopMaster:
         fmpy_ssp_compat
             reproduce ``fmpy.ssp.simulate_ssp`` exactly: Jacobi order, zero initial inputs and
             the time accumulated as ``t += step``.
+        measurement_transform
+            ``f(t, x) -> x_seen`` applied to the measurement ``x(t)`` (a read-only view of the
+            eight plant outputs) each time it is set into the controller, e.g.
+            :func:`gaussian_noise`. The recorded plant outputs stay the true ones. Not applied
+            to the zero inputs of ``initial_inputs="zero"``.
+        on_log
+            receives every log message of both FMUs during the run as
+            ``(instance_name, status, category, message)`` (``instance_name`` is ``plant`` or
+            ``controller``); by default fmpy prints them.
+        fmi_calls
+            ``"direct"`` (default): the step loop calls the FMUs' C functions through ctypes
+            prototypes with pre-converted arguments; ``"fmpy"``: through fmpy's wrappers.
+            Both raise fmpy's ``FMICallException`` for a status worse than ``fmi2Warning``.
         """
         if fmpy_ssp_compat:
             order, initial_inputs = "jacobi", "zero"
@@ -337,6 +498,8 @@ class ClosedLoopMaster:
             raise ValueError(f"unknown order {order!r}")
         if initial_inputs not in ("exchange", "start", "zero"):
             raise ValueError(f"unknown initial_inputs {initial_inputs!r}")
+        if fmi_calls not in ("direct", "fmpy"):
+            raise ValueError(f"unknown fmi_calls {fmi_calls!r}")
         times, steps = _time_grid(start, stop, step, accumulate=fmpy_ssp_compat)
         n_steps = len(times) - 1
 
@@ -361,33 +524,57 @@ class ClosedLoopMaster:
         zeros_meas = (ctypes.c_double * n_meas)()
         zeros_u = (ctypes.c_double * n_u)()
         row_np = np.ctypeslib.as_array(row)
+        # The measurement the controller receives: the plant's outputs, or a transformed copy.
+        transform = measurement_transform
+        seen = (ctypes.c_double * n_meas)() if transform is not None else meas
+        seen_np = np.ctypeslib.as_array(seen)
+        true_view = np.ctypeslib.as_array(meas).view()
+        true_view.flags.writeable = False
 
         data = np.empty((n_steps + 1, n_p + n_c))
         plant = _Side("plant", self.plant_info, self._plant_dir)
         ctrl = _Side("controller", self.controller_info, self._controller_dir)
         bar = None
+        capture = on_log is not None
+        if capture:
+            _LogDispatch.set_handler(on_log)
         try:
             stop_time = None if fmpy_ssp_compat else stop  # fmpy.ssp sets no stop time
-            p = self._instantiate(plant, start, stop_time, plant_params or {})
-            c = self._instantiate(ctrl, start, stop_time, controller_params or {})
-            pc, cc = p.component, c.component
-            p_get, p_set, p_step = p.fmi2GetReal, p.fmi2SetReal, p.fmi2DoStep
-            c_get, c_set, c_step = c.fmi2GetReal, c.fmi2SetReal, c.fmi2DoStep
+            p = self._instantiate(plant, start, stop_time, plant_params or {}, capture)
+            c = self._instantiate(ctrl, start, stop_time, controller_params or {}, capture)
+            pf, cf = _Calls(p, fmi_calls), _Calls(c, fmi_calls)
+            pc, cc = pf.component, cf.component
+            p_get, p_set, p_step = pf.get_real, pf.set_real, pf.do_step
+            c_get, c_set, c_step = cf.get_real, cf.set_real, cf.do_step
+            # Pre-converted arguments: value-reference arrays, buffers and counts.
+            ref, cnt = pf.by_ref, pf.count
+            p_vr_a, c_vr_a, c_in_a, p_in_a = (
+                ref(p_vr_arr),
+                ref(c_vr_arr),
+                ref(c_in_arr),
+                ref(p_in_arr),
+            )
+            p_buf_a, c_buf_a, seen_a, u_a = ref(p_buf), ref(c_buf), ref(seen), ref(u)
+            n_p_a, n_c_a, n_meas_a, n_u_a = cnt(n_p), cnt(n_c), cnt(n_meas), cnt(n_u)
+            get_p, set_c = "fmi2GetReal", "fmi2SetReal"  # for the error messages
 
             # initial exchange
-            p_get(pc, p_vr_arr, n_p, p_buf)
+            _check(p_get(pc, p_vr_a, n_p_a, p_buf_a), get_p, "plant", times[0])
             if initial_inputs == "exchange":
-                c_set(cc, c_in_arr, n_meas, meas)
-                c_get(cc, c_vr_arr, n_c, c_buf)
-                p_set(pc, p_in_arr, n_u, u)
+                if transform is not None:
+                    seen_np[:] = transform(times[0], true_view)
+                _check(c_set(cc, c_in_a, n_meas_a, seen_a), set_c, "controller", times[0])
+                _check(c_get(cc, c_vr_a, n_c_a, c_buf_a), get_p, "controller", times[0])
+                _check(p_set(pc, p_in_a, n_u_a, u_a), set_c, "plant", times[0])
             elif initial_inputs == "zero":
-                c_set(cc, c_in_arr, n_meas, zeros_meas)
-                p_set(pc, p_in_arr, n_u, zeros_u)
-                c_get(cc, c_vr_arr, n_c, c_buf)
+                c.fmi2SetReal(c.component, c_in_arr, n_meas, zeros_meas)
+                p.fmi2SetReal(p.component, p_in_arr, n_u, zeros_u)
+                _check(c_get(cc, c_vr_a, n_c_a, c_buf_a), get_p, "controller", times[0])
                 ctypes.memmove(u, zeros_u, 8 * n_u)
             else:
-                c_get(cc, c_vr_arr, n_c, c_buf)
-                p_get(pc, p_in_arr, n_u, u)  # the plant's own start values of U
+                _check(c_get(cc, c_vr_a, n_c_a, c_buf_a), get_p, "controller", times[0])
+                # the plant's own start values of U
+                _check(p_get(pc, p_in_a, n_u_a, u_a), get_p, "plant", times[0])
 
             if progress is None:
                 progress = n_steps >= 20000 and sys.stderr.isatty()
@@ -398,37 +585,58 @@ class ClosedLoopMaster:
             chunk = max(1, n_steps // 100)
             jacobi = order == "jacobi"
             first = True
+            ok = _FMI2_WARNING
             for k in range(n_steps):
                 t = times[k]
                 h = steps[k]
                 if jacobi:
                     if not first:
-                        p_set(pc, p_in_arr, n_u, u)
-                        c_set(cc, c_in_arr, n_meas, meas)
+                        if transform is not None:
+                            seen_np[:] = transform(t, true_view)
+                        if (st := p_set(pc, p_in_a, n_u_a, u_a)) > ok:
+                            _fail("plant", "fmi2SetReal", st, t)
+                        if (st := c_set(cc, c_in_a, n_meas_a, seen_a)) > ok:
+                            _fail("controller", "fmi2SetReal", st, t)
                     first = False
                     data[k] = row_np
-                    p_step(pc, t, h, 1)
-                    c_step(cc, t, h, 1)
-                    p_get(pc, p_vr_arr, n_p, p_buf)
-                    c_get(cc, c_vr_arr, n_c, c_buf)
+                    if (st := p_step(pc, t, h, 1)) > ok:
+                        _fail("plant", "fmi2DoStep", st, t)
+                    if (st := c_step(cc, t, h, 1)) > ok:
+                        _fail("controller", "fmi2DoStep", st, t)
+                    if (st := p_get(pc, p_vr_a, n_p_a, p_buf_a)) > ok:
+                        _fail("plant", "fmi2GetReal", st, t + h)
+                    if (st := c_get(cc, c_vr_a, n_c_a, c_buf_a)) > ok:
+                        _fail("controller", "fmi2GetReal", st, t + h)
                 else:
-                    c_set(cc, c_in_arr, n_meas, meas)
-                    c_get(cc, c_vr_arr, n_c, c_buf)
-                    p_set(pc, p_in_arr, n_u, u)
+                    if transform is not None:
+                        seen_np[:] = transform(t, true_view)
+                    if (st := c_set(cc, c_in_a, n_meas_a, seen_a)) > ok:
+                        _fail("controller", "fmi2SetReal", st, t)
+                    if (st := c_get(cc, c_vr_a, n_c_a, c_buf_a)) > ok:
+                        _fail("controller", "fmi2GetReal", st, t)
+                    if (st := p_set(pc, p_in_a, n_u_a, u_a)) > ok:
+                        _fail("plant", "fmi2SetReal", st, t)
                     data[k] = row_np
-                    p_step(pc, t, h, 1)
-                    c_step(cc, t, h, 1)
-                    p_get(pc, p_vr_arr, n_p, p_buf)
+                    if (st := p_step(pc, t, h, 1)) > ok:
+                        _fail("plant", "fmi2DoStep", st, t)
+                    if (st := c_step(cc, t, h, 1)) > ok:
+                        _fail("controller", "fmi2DoStep", st, t)
+                    if (st := p_get(pc, p_vr_a, n_p_a, p_buf_a)) > ok:
+                        _fail("plant", "fmi2GetReal", st, t + h)
                 if bar is not None and (k + 1) % chunk == 0:
                     bar.update(chunk)
             # last communication point
             if not jacobi:
-                c_set(cc, c_in_arr, n_meas, meas)
-                c_get(cc, c_vr_arr, n_c, c_buf)
+                if transform is not None:
+                    seen_np[:] = transform(times[n_steps], true_view)
+                _check(c_set(cc, c_in_a, n_meas_a, seen_a), set_c, "controller", times[-1])
+                _check(c_get(cc, c_vr_a, n_c_a, c_buf_a), get_p, "controller", times[-1])
             data[n_steps] = row_np
             for s in (p, c):
                 s.terminate()
         finally:
+            if capture:
+                _LogDispatch.set_handler(None)
             if bar is not None:
                 bar.close()
             for side in (plant, ctrl):
