@@ -211,6 +211,137 @@ mod tests {
         metrics(&records, scenario.plant.disturbance.onset, 5.0)
     }
 
+    const CHANNELS: [&str; 4] = ["phi", "theta", "psi", "z"];
+
+    /// THE BAR: default tuning, paper scenario, both coupling orders, every channel.
+    fn assert_bar(order: CouplingOrder) {
+        let m = run(ControllerConfig::default(), order);
+        for (name, c) in CHANNELS.iter().zip(m) {
+            assert!(
+                c.steady_state_error <= 1e-4,
+                "{order:?} {name}: steady error {:e}",
+                c.steady_state_error
+            );
+            assert!(
+                c.recovery_time <= 0.1,
+                "{order:?} {name}: recovery {} s",
+                c.recovery_time
+            );
+            assert!(
+                c.peak_after_onset <= 0.01,
+                "{order:?} {name}: peak {:e}",
+                c.peak_after_onset
+            );
+            assert!(c.chattering.is_finite());
+        }
+    }
+
+    #[test]
+    fn default_tuning_meets_the_bar_gauss_seidel() {
+        assert_bar(CouplingOrder::GaussSeidel);
+    }
+
+    #[test]
+    fn default_tuning_meets_the_bar_jacobi() {
+        assert_bar(CouplingOrder::Jacobi);
+    }
+
+    /// Remark 3: without the observer the plant misses the reference by about d/c, which
+    /// proves that the disturbance acts and that the observer is what removes it.
+    #[test]
+    fn without_observer_the_steady_error_is_about_d_over_c() {
+        let scenario = Scenario::default();
+        let amplitude = scenario.plant.disturbance.mismatched_amplitude;
+        for mode in [Mode::TraditionalSmc, Mode::GainScheduledSmc] {
+            let config = ControllerConfig {
+                mode,
+                ..ControllerConfig::default()
+            };
+            let records = simulate(&Scenario {
+                controller: config,
+                ..scenario
+            })
+            .unwrap();
+            let m = metrics(&records, 6.0, 5.0);
+            // The largest |d| over the steady window, from the recorded samples.
+            for i in 0..4 {
+                let d_max = records
+                    .iter()
+                    .filter(|r| r.t >= 15.0)
+                    .map(|r| r.d[i].abs())
+                    .fold(0.0, f64::max);
+                assert!(d_max > 0.9 * amplitude[i]);
+                let ratio = m[i].steady_state_error / (d_max / config.c[i]);
+                assert!(
+                    (0.8..1.25).contains(&ratio),
+                    "{mode:?} {}: error / (d/c) = {ratio}",
+                    CHANNELS[i]
+                );
+            }
+        }
+    }
+
+    /// The paper's preset runs in both orders; its numbers are reported, not asserted.
+    #[test]
+    fn paper_preset_runs() {
+        for order in [CouplingOrder::GaussSeidel, CouplingOrder::Jacobi] {
+            let m = run(ControllerConfig::paper(), order);
+            for c in m {
+                assert!(c.steady_state_error.is_finite() && c.steady_state_error < 0.1);
+            }
+        }
+    }
+
+    /// Without disturbance or parameter variation the plant follows the nominal model, so
+    /// the two coupling orders agree closely (the prediction compensates the late sample).
+    #[test]
+    fn coupling_orders_agree_without_disturbance() {
+        let mut scenario = Scenario {
+            duration: 3.0,
+            ..Scenario::default()
+        };
+        scenario.plant.disturbance.enabled = false;
+        scenario.plant.inertia.enabled = false;
+        let gauss_seidel = simulate(&scenario).unwrap();
+        let jacobi = simulate(&Scenario {
+            order: CouplingOrder::Jacobi,
+            ..scenario
+        })
+        .unwrap();
+        let worst = gauss_seidel
+            .iter()
+            .zip(&jacobi)
+            .map(|(a, b)| (a.state - b.state).amax())
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-6, "largest state difference {worst:e}");
+    }
+
+    #[test]
+    fn invalid_steps_are_errors() {
+        assert!(
+            simulate(&Scenario {
+                step: 0.0,
+                ..Scenario::default()
+            })
+            .is_err()
+        );
+        assert!(
+            simulate(&Scenario {
+                step: f64::NAN,
+                ..Scenario::default()
+            })
+            .is_err()
+        );
+        assert!(
+            simulate(&Scenario {
+                duration: f64::INFINITY,
+                ..Scenario::default()
+            })
+            .is_err()
+        );
+        assert_eq!(metrics(&[], 6.0, 5.0), [ChannelMetrics::default(); 4]);
+    }
+
     #[test]
     #[ignore = "timing"]
     fn time_one_run() {
@@ -259,6 +390,69 @@ mod tests {
             c.advance(t, 1e-3).unwrap();
         }
         println!("controller {:?}", start.elapsed());
+    }
+
+    fn worst(m: &[ChannelMetrics; 4]) -> (f64, f64, f64) {
+        m.iter().fold((0.0, 0.0, 0.0), |acc, c| {
+            (
+                f64::max(acc.0, c.steady_state_error),
+                f64::max(acc.1, c.recovery_time),
+                f64::max(acc.2, c.peak_after_onset),
+            )
+        })
+    }
+
+    #[test]
+    #[ignore = "tuning sweep"]
+    fn sweep() {
+        let var = |name: &str| {
+            std::env::var(name).ok().map(|v| {
+                v.split(',')
+                    .map(|x| x.parse::<f64>().unwrap())
+                    .collect::<Vec<_>>()
+            })
+        };
+        let cs = var("CS").unwrap_or(vec![30.0]);
+        let hs = var("HS").unwrap_or(vec![1000.0]);
+        let ls = var("LS").unwrap_or(vec![600.0]);
+        let steps = var("STEPS").unwrap_or(vec![1e-3]);
+        for &c in &cs {
+            for &h in &hs {
+                for &l in &ls {
+                    for &step in &steps {
+                        let mut config = ControllerConfig {
+                            c: [c; 4],
+                            h: [h; 4],
+                            lambda: [l; 4],
+                            ..ControllerConfig::default()
+                        };
+                        config.predict_stale_samples =
+                            std::env::var("PRED").map_or(true, |v| v != "0");
+                        if let Ok(v) = std::env::var("GAINLIMIT") {
+                            config.sampled_gain_limit = v.parse().unwrap();
+                        }
+                        let mut line = format!("c {c:5} h {h:6} l {l:5} T {step:.0e}:");
+                        for order in [CouplingOrder::GaussSeidel, CouplingOrder::Jacobi] {
+                            let scenario = Scenario {
+                                controller: config,
+                                order,
+                                step,
+                                ..Scenario::default()
+                            };
+                            match simulate(&scenario) {
+                                Ok(records) => {
+                                    let (sse, rec, peak) = worst(&metrics(&records, 6.0, 5.0));
+                                    line +=
+                                        &format!("  sse {sse:.2e} rec {rec:.3} peak {peak:.2e}");
+                                }
+                                Err(e) => line += &format!("  {e}"),
+                            }
+                        }
+                        println!("{line}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]

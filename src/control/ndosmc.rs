@@ -23,8 +23,7 @@ use super::observer::{DisturbanceObserver, ObserverPoint};
 use super::reference::{Reference, ReferenceSample};
 use super::serial::{Reader, Writer};
 use super::smc::{
-    GainSchedule, SwitchingLaw, TrackingGains, UncertaintyBounds, checked_input_gain,
-    switching_term,
+    GainSchedule, SwitchingLaw, TrackingGains, UncertaintyBounds, checked_input_gain, reaching_term,
 };
 use crate::physics::quadrotor::{as_array, from_array};
 use crate::physics::{Airframe, N_CHANNELS, State, position_index, rate_index};
@@ -110,6 +109,9 @@ pub struct ControllerConfig {
     /// Largest slope `K/width` of the boundary layer on `delta`; the layer widens beyond
     /// `boundary` when `K(x)` would exceed it (0 disables). [1/s]
     pub max_switching_slope: [f64; 4],
+    /// Largest `(lambda + K/width)*T` for a communication step `T`: above it both gains
+    /// are scaled down so that the sampled loop stays stable at any step (0 disables).
+    pub sampled_gain_limit: f64,
     /// Inputs of the gain scheduling `K(x)`.
     pub bounds: UncertaintyBounds,
     /// The controller's nominal airframe.
@@ -130,7 +132,7 @@ impl Default for ControllerConfig {
         Self {
             mode: Mode::Ndosmc,
             switching: SwitchingLaw::BoundaryLayer,
-            c: [30.0; 4],
+            c: [50.0; 4],
             k: [5.0; 4],
             eta: [2.0, 1.0, 1.8, 2.0],
             lambda: [600.0; 4],
@@ -138,6 +140,7 @@ impl Default for ControllerConfig {
             boundary: [0.05; 4],
             nominal_boundary: [0.05; 4],
             max_switching_slope: [200.0; 4],
+            sampled_gain_limit: 1.0,
             bounds: UncertaintyBounds {
                 parameter_relative: [0.01, 0.05, 0.03, 0.07],
                 observer_error: [1e-3; 4],
@@ -206,6 +209,11 @@ impl ControllerConfig {
         ];
         if let Some((_, name)) = named.iter().find(|(v, _)| !non_negative(v)) {
             return Err(ControlError::InvalidConfig(name));
+        }
+        if !(self.sampled_gain_limit.is_finite() && self.sampled_gain_limit >= 0.0) {
+            return Err(ControlError::InvalidConfig(
+                "sampled_gain_limit (finite, >= 0)",
+            ));
         }
         if !(self.nominal_max_step.is_finite() && self.nominal_max_step > 0.0) {
             return Err(ControlError::InvalidConfig(
@@ -557,15 +565,23 @@ impl NdoSmc {
         let k = self
             .schedule
             .gain(&from_array(*x), &equivalent, &disturbance_term);
+        // Unknown before the first step, when plant and nominal model still coincide.
+        let gain_cap = if self.last_step > 0.0 {
+            config.sampled_gain_limit / self.last_step
+        } else {
+            0.0
+        };
         let u = std::array::from_fn(|i| {
-            let switching = switching_term(
+            let reaching = reaching_term(
                 config.switching,
                 k[i],
+                config.lambda[i],
                 delta[i],
                 config.boundary[i],
                 config.max_switching_slope[i],
+                gain_cap,
             );
-            (equivalent[i] - switching - config.lambda[i] * delta[i]) / gain[i]
+            (equivalent[i] - reaching) / gain[i]
         });
         Ok(LawOutput { u, delta, gain: k })
     }
@@ -675,6 +691,7 @@ fn write_config(w: &mut Writer<'_>, c: &ControllerConfig) {
     ] {
         w.values(part);
     }
+    w.value(c.sampled_gain_limit);
     let a = &c.airframe;
     w.values(&[a.m, a.g, a.jr, a.ixx, a.iyy, a.izz, a.l, a.omega_r]);
     w.value(c.nominal_max_step);
@@ -695,6 +712,7 @@ fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
         matched: r.array()?,
         epsilon: r.array()?,
     };
+    let sampled_gain_limit = r.value()?;
     let [m, g, jr, ixx, iyy, izz, l, omega_r] = r.array()?;
     Ok(ControllerConfig {
         mode,
@@ -707,6 +725,7 @@ fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
         boundary,
         nominal_boundary,
         max_switching_slope,
+        sampled_gain_limit,
         bounds,
         airframe: Airframe {
             m,
@@ -722,4 +741,232 @@ fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
         predict_stale_samples: r.flag()?,
         use_external_reference: r.flag()?,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::Plant;
+
+    fn hover_state() -> State {
+        let mut x = State::zeros();
+        x[6] = 2.0;
+        x
+    }
+
+    fn started() -> NdoSmc {
+        let mut c = NdoSmc::new(ControllerConfig::default()).unwrap();
+        c.initialize(0.0, &State::zeros()).unwrap();
+        c
+    }
+
+    /// Runs `steps` Gauss-Seidel steps against the default plant.
+    fn run(c: &mut NdoSmc, plant: &Plant, x: &mut State, steps: usize, step: f64) {
+        for _ in 0..steps {
+            let t = c.time();
+            c.set_measurement(x);
+            let u = c.output(t).unwrap().u;
+            *x = plant.advance(x, t, step, &u, &[0.0; 4]);
+            c.advance(t, step).unwrap();
+        }
+    }
+
+    #[test]
+    fn repeated_values_are_not_a_new_sample() {
+        let plant = Plant::default();
+        let mut c = started();
+        let mut x = State::zeros();
+        run(&mut c, &plant, &mut x, 10, 1e-3);
+        let t = c.time();
+        c.set_measurement(&x);
+        let first = c.output(t).unwrap();
+        let observer = *c.observer();
+        c.set_measurement(&x);
+        let second = c.output(t).unwrap();
+        assert_eq!(first, second);
+        assert_eq!(observer, *c.observer());
+        // One step later the same values are still the old sample, one step old.
+        c.advance(t, 1e-3).unwrap();
+        c.set_measurement(&x);
+        let stale = c.output(t + 1e-3).unwrap();
+        assert!((stale.sample_age - 1e-3).abs() < 1e-15);
+        assert_eq!(c.observer().latest.time, t);
+    }
+
+    #[test]
+    fn the_held_input_is_the_last_output_read_in_the_step() {
+        let plant = Plant::default();
+        let mut c = started();
+        let mut x = State::zeros();
+        run(&mut c, &plant, &mut x, 5, 1e-3);
+        // Jacobi order: read first, then set the new sample, then step.
+        let t = c.time();
+        let read = c.output(t).unwrap().u;
+        x[1] += 0.01;
+        c.set_measurement(&x);
+        c.advance(t, 1e-3).unwrap();
+        assert_eq!(c.held_input(), read);
+        // Without a read the controller computes the input itself.
+        let t = c.time();
+        c.advance(t, 1e-3).unwrap();
+        assert!(c.held_input().iter().all(|u| u.is_finite()));
+    }
+
+    #[test]
+    fn a_new_sample_before_the_first_step_reinitializes() {
+        let mut c = started();
+        c.set_measurement(&hover_state());
+        let out = c.output(0.0).unwrap();
+        assert_eq!(out.nominal, hover_state());
+        assert_eq!(out.d_hat, [0.0; 4]);
+        assert_eq!(out.delta, [0.0; 4]);
+    }
+
+    #[test]
+    fn save_and_load_round_trip() {
+        let plant = Plant::default();
+        for config in [ControllerConfig::default(), ControllerConfig::paper()] {
+            let mut c = NdoSmc::new(config).unwrap();
+            c.initialize(0.0, &State::zeros()).unwrap();
+            let mut x = State::zeros();
+            run(&mut c, &plant, &mut x, 25, 1e-3);
+            c.set_external_reference(&ReferenceSample {
+                value: [0.1; 4],
+                rate: [0.2; 4],
+                accel: [0.3; 4],
+            });
+            let t = c.time();
+            let _ = c.output(t).unwrap();
+            let mut buffer = Vec::new();
+            c.save(&mut buffer);
+            let mut restored = NdoSmc::load(&buffer).unwrap();
+            assert_eq!(restored, c);
+            let mut clone = c.clone();
+            for other in [&mut restored, &mut clone] {
+                assert_eq!(other.output(t).unwrap(), c.clone().output(t).unwrap());
+                other.advance(t, 1e-3).unwrap();
+            }
+            assert_eq!(restored, clone);
+            assert!(NdoSmc::load(&buffer[..buffer.len() - 1]).is_err());
+            let mut longer = buffer.clone();
+            longer.push(0.0);
+            assert!(NdoSmc::load(&longer).is_err());
+            buffer[0] = 99.0;
+            assert!(NdoSmc::load(&buffer).is_err());
+        }
+    }
+
+    #[test]
+    fn bad_inputs_are_errors_not_panics() {
+        let mut c = started();
+        assert!(matches!(
+            c.output(0.5),
+            Err(ControlError::TimeMismatch { .. })
+        ));
+        assert!(matches!(
+            c.output(f64::NAN),
+            Err(ControlError::TimeMismatch { .. })
+        ));
+        assert!(matches!(
+            c.advance(0.0, 0.0),
+            Err(ControlError::InvalidStep(_))
+        ));
+        assert!(matches!(
+            c.advance(0.0, f64::INFINITY),
+            Err(ControlError::InvalidStep(_))
+        ));
+        c.advance(0.0, 1e-3).unwrap();
+        let mut nan = State::zeros();
+        nan[3] = f64::NAN;
+        c.set_measurement(&nan);
+        assert!(matches!(
+            c.output(1e-3),
+            Err(ControlError::NonFinite("measurement"))
+        ));
+        let mut flipped = State::zeros();
+        flipped[0] = std::f64::consts::FRAC_PI_2;
+        c.set_measurement(&flipped);
+        assert!(matches!(
+            c.output(1e-3),
+            Err(ControlError::ThrustProjectionSingular { .. })
+        ));
+        assert!(c.initialize(0.0, &nan).is_err());
+        let bad = ControllerConfig {
+            c: [0.0; 4],
+            ..ControllerConfig::default()
+        };
+        assert!(matches!(
+            NdoSmc::new(bad),
+            Err(ControlError::InvalidConfig(_))
+        ));
+        let bad = ControllerConfig {
+            h: [f64::NAN; 4],
+            ..ControllerConfig::default()
+        };
+        assert!(NdoSmc::new(bad).is_err());
+    }
+
+    #[test]
+    fn huge_finite_inputs_never_panic() {
+        let values = [0.0, 1e-300, -1.0, 3.0, 1e6, -1e150, 1e300, f64::MAX];
+        for (n, v) in values.iter().enumerate() {
+            for mode in [Mode::TraditionalSmc, Mode::GainScheduledSmc, Mode::Ndosmc] {
+                let mut c = NdoSmc::new(ControllerConfig {
+                    mode,
+                    ..ControllerConfig::default()
+                })
+                .unwrap();
+                c.initialize(0.0, &State::zeros()).unwrap();
+                let _ = c.advance(0.0, 1e-3);
+                let x = State::from_fn(|i, _| if (i + n) % 3 == 0 { *v } else { -0.5 * v });
+                c.set_measurement(&x);
+                if let Ok(out) = c.output(c.time()) {
+                    assert!(out.u.iter().all(|u| u.is_finite()));
+                }
+                let _ = c.advance(c.time(), 1e-3);
+            }
+        }
+    }
+
+    #[test]
+    fn modes_and_indices() {
+        for mode in [Mode::TraditionalSmc, Mode::GainScheduledSmc, Mode::Ndosmc] {
+            assert_eq!(Mode::from_index(mode.index()), Some(mode));
+        }
+        assert_eq!(Mode::from_index(3), None);
+        assert!(ControllerConfig::default().validate().is_ok());
+        assert!(ControllerConfig::paper().validate().is_ok());
+    }
+
+    #[test]
+    fn external_reference_is_tracked() {
+        let config = ControllerConfig {
+            use_external_reference: true,
+            ..ControllerConfig::default()
+        };
+        let mut c = NdoSmc::new(config).unwrap();
+        c.initialize(0.0, &hover_state()).unwrap();
+        let target = ReferenceSample {
+            value: [0.05, -0.05, 0.1, 2.5],
+            ..ReferenceSample::default()
+        };
+        c.set_external_reference(&target);
+        let plant = Plant {
+            disturbance: crate::physics::DisturbanceProfile {
+                enabled: false,
+                ..Default::default()
+            },
+            ..Plant::default()
+        };
+        let mut x = hover_state();
+        run(&mut c, &plant, &mut x, 4000, 1e-3);
+        for i in 0..4 {
+            assert!(
+                (x[position_index(i)] - target.value[i]).abs() < 1e-4,
+                "channel {i}: {}",
+                x[position_index(i)]
+            );
+        }
+        assert_eq!(c.output(c.time()).unwrap().reference, target);
+    }
 }

@@ -124,19 +124,45 @@ pub fn checked_input_gain(airframe: &Airframe, x: &State) -> Result<[f64; 4], Co
     }
 }
 
-/// The switching term `K*sgn(delta)` of the actual-system law, realised by `law`.
+/// The robust reaching term `K*sgn(delta) + lambda*delta` of the actual-system law, with
+/// `sgn` realised by `law`.
 ///
 /// For the boundary layer the width is `max(width, K / max_slope)`: the slope `K/width`
-/// inside the layer never exceeds `max_slope` even when the scheduled gain `K(x)` grows,
-/// which keeps the sampled loop stable (Slotine's balance condition used as a floor). A
-/// `max_slope <= 0` disables the floor.
-pub fn switching_term(law: SwitchingLaw, gain: f64, delta: f64, width: f64, max_slope: f64) -> f64 {
-    let effective_width = if max_slope > 0.0 {
+/// inside the layer never exceeds `max_slope` even when the scheduled gain `K(x)` grows
+/// (Slotine's balance condition used as a floor; `max_slope <= 0` disables it).
+///
+/// The sampled loop is stable only while its linear gain `lambda + K/width` stays below
+/// about `1/T` for a communication step `T`. When that gain exceeds `gain_cap > 0`, both
+/// `lambda` and the slope are scaled down to `gain_cap` (the layer widens; `K`, the level
+/// outside the layer, is kept). `gain_cap <= 0` or infinite disables the cap.
+pub fn reaching_term(
+    law: SwitchingLaw,
+    gain: f64,
+    lambda: f64,
+    delta: f64,
+    width: f64,
+    max_slope: f64,
+    gain_cap: f64,
+) -> f64 {
+    let width = if max_slope > 0.0 {
         width.max(gain / max_slope)
     } else {
         width
     };
-    gain * law.apply(delta, effective_width)
+    let in_layer = law == SwitchingLaw::BoundaryLayer && width > 0.0;
+    let slope = if in_layer { gain / width } else { 0.0 };
+    let linear_gain = lambda + slope;
+    let scale = if gain_cap > 0.0 && linear_gain > gain_cap {
+        gain_cap / linear_gain
+    } else {
+        1.0
+    };
+    let switching = if in_layer {
+        gain * saturation(scale * delta / width)
+    } else {
+        gain * sign(delta)
+    };
+    scale * lambda * delta + switching
 }
 
 /// Bounds of what the actual-system law cannot cancel, the inputs of the gain scheduling.
@@ -306,12 +332,55 @@ mod tests {
             assert_eq!(SwitchingLaw::from_index(law.index()), Some(law));
         }
         assert_eq!(SwitchingLaw::from_index(7), None);
-        // The slope floor widens the layer when the gain is large.
-        let term = switching_term(SwitchingLaw::BoundaryLayer, 10.0, 0.01, 0.01, 100.0);
-        assert!((term - 10.0 * 0.01 / 0.1).abs() < 1e-15);
+        // The slope floor widens the layer when the gain is large: slope 100, not 1000.
+        let term = reaching_term(
+            SwitchingLaw::BoundaryLayer,
+            10.0,
+            0.0,
+            0.01,
+            0.01,
+            100.0,
+            0.0,
+        );
+        assert!((term - 1.0).abs() < 1e-15);
         assert_eq!(
-            switching_term(SwitchingLaw::BoundaryLayer, 1.0, 0.01, 0.01, 100.0),
+            reaching_term(
+                SwitchingLaw::BoundaryLayer,
+                1.0,
+                0.0,
+                0.01,
+                0.01,
+                100.0,
+                0.0
+            ),
             1.0
+        );
+        // Linear part plus the layer: 50*0.001 + 1*0.001/0.01.
+        let term = reaching_term(
+            SwitchingLaw::BoundaryLayer,
+            1.0,
+            50.0,
+            0.001,
+            0.01,
+            0.0,
+            0.0,
+        );
+        assert!((term - 0.15).abs() < 1e-15);
+        // The cap scales lambda and the slope together: gain 150 capped to 75.
+        let capped = reaching_term(
+            SwitchingLaw::BoundaryLayer,
+            1.0,
+            50.0,
+            0.001,
+            0.01,
+            0.0,
+            75.0,
+        );
+        assert!((capped - 0.075).abs() < 1e-15);
+        // Outside the layer the level K is kept.
+        assert_eq!(
+            reaching_term(SwitchingLaw::Sign, 2.0, 0.0, -5.0, 0.0, 0.0, 1.0),
+            -2.0
         );
     }
 
