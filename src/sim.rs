@@ -139,7 +139,8 @@ pub struct ChannelMetrics {
     pub iae: f64,
     /// RMS error from the onset on.
     pub rms_error: f64,
-    /// Total variation of the input per second from the onset on (chattering).
+    /// Total variation of the input per second over the steady window (chattering; the
+    /// window excludes the transients of the start and of the injection).
     pub chattering: f64,
     /// RMS of `d - d_hat` from the onset on.
     pub rms_observer_error: f64,
@@ -164,8 +165,6 @@ pub fn metrics(records: &[Record], onset: f64, steady_window: f64) -> [ChannelMe
         let mut count = 0usize;
         let mut sum_sq = 0.0;
         let mut sum_obs_sq = 0.0;
-        let mut previous_u: Option<f64> = None;
-        let mut variation = 0.0;
         for r in records.iter().filter(after) {
             let e = r.error()[i].abs();
             m.peak_after_onset = m.peak_after_onset.max(e);
@@ -176,22 +175,25 @@ pub fn metrics(records: &[Record], onset: f64, steady_window: f64) -> [ChannelMe
             sum_sq += e * e;
             sum_obs_sq += (r.d[i] - r.d_hat[i]).powi(2);
             count += 1;
-            if let Some(u) = previous_u {
-                variation += (r.u[i] - u).abs();
-            }
-            previous_u = Some(r.u[i]);
         }
         if count > 0 {
             m.rms_error = (sum_sq / count as f64).sqrt();
             m.rms_observer_error = (sum_obs_sq / count as f64).sqrt();
-            let span = (last.t - onset).max(step);
-            m.chattering = variation / span;
         }
-        m.steady_state_error = records
+        let steady: Vec<&Record> = records.iter().filter(|r| r.t >= steady_from).collect();
+        m.steady_state_error = steady
             .iter()
-            .filter(|r| r.t >= steady_from)
             .map(|r| r.error()[i].abs())
             .fold(0.0, f64::max);
+        let variation: f64 = steady
+            .windows(2)
+            .map(|w| (w[1].u[i] - w[0].u[i]).abs())
+            .sum();
+        if let (Some(a), Some(b)) = (steady.first(), steady.last()) {
+            if b.t > a.t {
+                m.chattering = variation / (b.t - a.t);
+            }
+        }
     }
     out
 }
@@ -342,56 +344,6 @@ mod tests {
         assert_eq!(metrics(&[], 6.0, 5.0), [ChannelMetrics::default(); 4]);
     }
 
-    #[test]
-    #[ignore = "timing"]
-    fn time_one_run() {
-        for max_step in [1e-4, 1e-3] {
-            let start = std::time::Instant::now();
-            let mut scenario = Scenario::default();
-            scenario.plant.max_step = max_step;
-            let records = simulate(&scenario).unwrap();
-            let m = metrics(&records, 6.0, 5.0);
-            println!(
-                "max_step {max_step}: {:?} sse {:?}",
-                start.elapsed(),
-                m.map(|c| c.steady_state_error)
-            );
-        }
-    }
-
-    #[test]
-    #[ignore = "timing"]
-    fn time_parts() {
-        let plant = Plant {
-            max_step: 1e-3,
-            ..Plant::default()
-        };
-        let start = std::time::Instant::now();
-        let mut x = State::zeros();
-        for k in 0..20000 {
-            x = plant.advance(
-                &x,
-                k as f64 * 1e-3,
-                1e-3,
-                &[0.0, 0.0, 0.0, 1.7658],
-                &[0.0; 4],
-            );
-        }
-        println!("plant {:?} {}", start.elapsed(), x[6]);
-        let mut c = NdoSmc::new(ControllerConfig::default()).unwrap();
-        c.initialize(0.0, &State::zeros()).unwrap();
-        let start = std::time::Instant::now();
-        for k in 0..20000 {
-            let t = k as f64 * 1e-3;
-            let mut y = State::zeros();
-            y[6] = 1e-6 * k as f64;
-            c.set_measurement(&y);
-            c.output(t).unwrap();
-            c.advance(t, 1e-3).unwrap();
-        }
-        println!("controller {:?}", start.elapsed());
-    }
-
     fn worst(m: &[ChannelMetrics; 4]) -> (f64, f64, f64) {
         m.iter().fold((0.0, 0.0, 0.0), |acc, c| {
             (
@@ -456,33 +408,60 @@ mod tests {
     }
 
     #[test]
-    #[ignore = "prints the metrics table; run with --ignored --nocapture"]
+    #[ignore = "prints the metrics table of docs/CONTROLLER.md; run with --ignored --nocapture"]
     fn print_metrics_table() {
+        let default = ControllerConfig::default();
         let cases = [
-            ("default", ControllerConfig::default()),
-            ("paper", ControllerConfig::paper()),
+            ("default (NDOSMC)", default, 1e-3),
+            ("paper preset (NDOSMC)", ControllerConfig::paper(), 1e-3),
             (
-                "default, traditional SMC",
-                ControllerConfig {
-                    mode: Mode::TraditionalSmc,
-                    ..ControllerConfig::default()
-                },
-            ),
-            (
-                "default, gain-scheduled SMC",
+                "default, mode gain-scheduled SMC",
                 ControllerConfig {
                     mode: Mode::GainScheduledSmc,
-                    ..ControllerConfig::default()
+                    ..default
                 },
+                1e-3,
             ),
+            (
+                "default, mode traditional SMC",
+                ControllerConfig {
+                    mode: Mode::TraditionalSmc,
+                    ..default
+                },
+                1e-3,
+            ),
+            (
+                "default, no stale-sample prediction",
+                ControllerConfig {
+                    predict_stale_samples: false,
+                    ..default
+                },
+                1e-3,
+            ),
+            ("default, 10 ms step", default, 1e-2),
         ];
-        for (name, config) in cases {
+        println!(
+            "| case | order | channel | steady err | recovery [s] | peak after 6 s | IAE | RMS err | TV(U)/s | RMS d-d_hat |"
+        );
+        println!("|---|---|---|---|---|---|---|---|---|---|");
+        for (name, config, step) in cases {
             for order in [CouplingOrder::GaussSeidel, CouplingOrder::Jacobi] {
-                let m = run(config, order);
-                println!("{name} {order:?}");
-                for (ch, c) in ["phi", "theta", "psi", "z"].iter().zip(m) {
+                let scenario = Scenario {
+                    controller: config,
+                    order,
+                    step,
+                    ..Scenario::default()
+                };
+                let records = match simulate(&scenario) {
+                    Ok(records) => records,
+                    Err(e) => {
+                        println!("| {name} | {order:?} | all | {e} | | | | | | |");
+                        continue;
+                    }
+                };
+                for (channel, c) in CHANNELS.iter().zip(metrics(&records, 6.0, 5.0)) {
                     println!(
-                        "  {ch:5} sse {:.3e} rec {:.4} peak {:.3e} iae {:.3e} rms {:.3e} tv/s {:.3e} obs {:.3e}",
+                        "| {name} | {order:?} | {channel} | {:.2e} | {:.3} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} |",
                         c.steady_state_error,
                         c.recovery_time,
                         c.peak_after_onset,

@@ -116,8 +116,6 @@ pub struct ControllerConfig {
     pub bounds: UncertaintyBounds,
     /// The controller's nominal airframe.
     pub airframe: Airframe,
-    /// Largest RK4 sub-step of the nominal model [s].
-    pub nominal_max_step: f64,
     /// Predict a sample older than the current time forward by its age (see the module
     /// documentation); `false` uses stale samples as they are.
     pub predict_stale_samples: bool,
@@ -149,7 +147,6 @@ impl Default for ControllerConfig {
                 epsilon: [0.1; 4],
             },
             airframe: Airframe::default(),
-            nominal_max_step: 1e-3,
             predict_stale_samples: true,
             use_external_reference: false,
         }
@@ -191,15 +188,18 @@ impl ControllerConfig {
         }
     }
 
-    /// Checks that every gain is finite and non-negative, `c` positive, the airframe
+    /// Checks that every gain is finite and non-negative, `c` and `k` positive, the airframe
     /// physical and the bounds valid.
     pub fn validate(&self) -> Result<(), ControlError> {
         let non_negative = |v: &[f64; 4]| v.iter().all(|x| x.is_finite() && *x >= 0.0);
-        if !self.c.iter().all(|x| x.is_finite() && *x > 0.0) {
+        let positive = |v: &[f64; 4]| v.iter().all(|x| x.is_finite() && *x > 0.0);
+        if !positive(&self.c) {
             return Err(ControlError::InvalidConfig("c (finite, > 0)"));
         }
+        if !positive(&self.k) {
+            return Err(ControlError::InvalidConfig("k (finite, > 0)"));
+        }
         let named = [
-            (&self.k, "k"),
             (&self.eta, "eta"),
             (&self.lambda, "lambda"),
             (&self.h, "h"),
@@ -213,11 +213,6 @@ impl ControllerConfig {
         if !(self.sampled_gain_limit.is_finite() && self.sampled_gain_limit >= 0.0) {
             return Err(ControlError::InvalidConfig(
                 "sampled_gain_limit (finite, >= 0)",
-            ));
-        }
-        if !(self.nominal_max_step.is_finite() && self.nominal_max_step > 0.0) {
-            return Err(ControlError::InvalidConfig(
-                "nominal_max_step (finite, > 0)",
             ));
         }
         GainSchedule::new(&self.airframe, &self.bounds).map(|_| ())
@@ -261,6 +256,7 @@ pub struct NdoSmc {
     measurement: State,
     external_reference: Reference,
     held_u: [f64; 4],
+    accel_residual: [f64; 4],
     last_step: f64,
     output_this_step: Option<[f64; 4]>,
 }
@@ -277,10 +273,7 @@ impl NdoSmc {
             schedule,
             time: 0.0,
             advanced: false,
-            nominal: NominalModel {
-                airframe: config.airframe,
-                state: zero,
-            },
+            nominal: NominalModel::new(config.airframe, zero),
             observer: DisturbanceObserver::new(config.h, 0.0, &zero),
             measurement: zero,
             external_reference: Reference::External {
@@ -288,6 +281,7 @@ impl NdoSmc {
                 sample: ReferenceSample::default(),
             },
             held_u: [0.0; 4],
+            accel_residual: [0.0; 4],
             last_step: 0.0,
             output_this_step: None,
         })
@@ -314,9 +308,10 @@ impl NdoSmc {
     }
 
     fn restart_from(&mut self, measured: &State) {
-        self.nominal.state = *measured;
+        self.nominal = NominalModel::new(self.config.airframe, *measured);
         self.observer = DisturbanceObserver::new(self.config.h, self.time, measured);
         self.held_u = [0.0, 0.0, 0.0, self.config.airframe.hover_thrust()];
+        self.accel_residual = [0.0; 4];
         self.last_step = 0.0;
         self.output_this_step = None;
     }
@@ -364,13 +359,7 @@ impl NdoSmc {
         };
         let reference = self.reference();
         let gains = self.config.tracking_gains();
-        self.nominal.advance(
-            self.time,
-            h,
-            self.config.nominal_max_step,
-            &reference,
-            &gains,
-        )?;
+        self.nominal.advance(self.time, h, &reference, &gains)?;
         self.held_u = applied;
         self.last_step = h;
         self.output_this_step = None;
@@ -434,10 +423,38 @@ impl NdoSmc {
         let measured = self.measurement;
         if self.advanced {
             self.observer.consume(self.time, &measured);
+            self.accel_residual = self.measured_accel_residual();
         } else {
             self.restart_from(&measured);
         }
         Ok(())
+    }
+
+    /// Per channel, the measured mean rate acceleration over the interval between the two
+    /// latest samples minus what the nominal model predicts with the input held over it
+    /// (evaluated at the interval's mid state). It is the matched part the nominal model
+    /// misses — mostly the mass and inertia variation — and corrects the prediction of a
+    /// stale sample. The input held over the interval is the current `held_u` as long as
+    /// the interval is the last step, which is when a prediction is made.
+    fn measured_accel_residual(&self) -> [f64; 4] {
+        let Some(anchor) = self.observer.anchor else {
+            return [0.0; 4];
+        };
+        let latest = &self.observer.latest;
+        let interval = latest.time - anchor.time;
+        if interval.is_nan() || interval <= 0.0 {
+            return [0.0; 4];
+        }
+        let mid = (anchor.sample + latest.sample) * 0.5;
+        let airframe = &self.config.airframe;
+        let (drift, gain) = (airframe.drift(&mid), airframe.input_gain(&mid));
+        let (before, after) = (as_array(&anchor.sample), as_array(&latest.sample));
+        std::array::from_fn(|i| {
+            let r = rate_index(i);
+            let residual =
+                (after[r] - before[r]) / interval - (drift[i] + gain[i] * self.held_u[i]);
+            if residual.is_finite() { residual } else { 0.0 }
+        })
     }
 
     fn estimate_in_use(&self) -> [f64; 4] {
@@ -468,7 +485,7 @@ impl NdoSmc {
         let mut x = *sample;
         for i in 0..N_CHANNELS {
             let (p, r) = (position_index(i), rate_index(i));
-            let accel = drift[i] + gain[i] * self.held_u[i];
+            let accel = drift[i] + gain[i] * self.held_u[i] + self.accel_residual[i];
             x[p] += horizon * (sample[r] + d_hat[i]) + 0.5 * horizon * horizon * accel;
             x[r] += horizon * accel;
         }
@@ -595,6 +612,9 @@ impl NdoSmc {
         w.value(self.time);
         w.flag(self.advanced);
         w.state(&self.nominal.state);
+        for sliding in self.nominal.on_surface {
+            w.flag(sliding);
+        }
         w.flag(self.observer.anchor.is_some());
         let anchor = self.observer.anchor.unwrap_or(self.observer.latest);
         for point in [&anchor, &self.observer.latest] {
@@ -613,6 +633,7 @@ impl NdoSmc {
             &reference.rate,
             &reference.accel,
             &self.held_u,
+            &self.accel_residual,
         ] {
             w.values(part);
         }
@@ -632,6 +653,9 @@ impl NdoSmc {
         controller.time = r.value()?;
         controller.advanced = r.flag()?;
         controller.nominal.state = r.state()?;
+        for sliding in &mut controller.nominal.on_surface {
+            *sliding = r.flag()?;
+        }
         let has_anchor = r.flag()?;
         let mut points = [controller.observer.latest; 2];
         for point in &mut points {
@@ -652,6 +676,7 @@ impl NdoSmc {
         };
         controller.external_reference = Reference::External { time, sample };
         controller.held_u = r.array()?;
+        controller.accel_residual = r.array()?;
         controller.last_step = r.value()?;
         let has_output = r.flag()?;
         let output: [f64; 4] = r.array()?;
@@ -694,7 +719,6 @@ fn write_config(w: &mut Writer<'_>, c: &ControllerConfig) {
     w.value(c.sampled_gain_limit);
     let a = &c.airframe;
     w.values(&[a.m, a.g, a.jr, a.ixx, a.iyy, a.izz, a.l, a.omega_r]);
-    w.value(c.nominal_max_step);
     w.flag(c.predict_stale_samples);
     w.flag(c.use_external_reference);
 }
@@ -737,7 +761,6 @@ fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
             l,
             omega_r,
         },
-        nominal_max_step: r.value()?,
         predict_stale_samples: r.flag()?,
         use_external_reference: r.flag()?,
     })

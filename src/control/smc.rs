@@ -89,13 +89,14 @@ pub struct TrackingControl {
 
 /// Eq. 13 for the model `p' = r`, `r' = F(x) + B(x)*u` of `airframe` at state `x`:
 /// `u = B(x)^-1 * (-c*(r - ref') - F(x) + ref'' - k*s - eta*sgn(s))`, which gives
-/// `s' = -k*s - eta*sgn(s)`. Used on the nominal model and, for the traditional-SMC
-/// baseline, directly on the measured plant (where `p' = r + d` makes it miss by `d/c`).
+/// `s' = -k*s - eta*sgn(s)`. Channels flagged in `sliding` are on `s = 0` by construction
+/// (see [`crate::control::nominal`]); there `sgn(s)` takes its equivalent value 0.
 pub fn tracking_control(
     airframe: &Airframe,
     x: &State,
     reference: &ReferenceSample,
     gains: &TrackingGains,
+    sliding: &[bool; 4],
 ) -> Result<TrackingControl, ControlError> {
     let drift = airframe.drift(x);
     let input_gain = checked_input_gain(airframe, x)?;
@@ -105,7 +106,11 @@ pub fn tracking_control(
     for i in 0..N_CHANNELS {
         let e = x[position_index(i)] - reference.value[i];
         let e_rate = x[rate_index(i)] - reference.rate[i];
-        s[i] = gains.c[i] * e + e_rate;
+        s[i] = if sliding[i] {
+            0.0
+        } else {
+            gains.c[i] * e + e_rate
+        };
         let accel = -gains.c[i] * e_rate - drift[i] + reference.accel[i]
             - gains.k[i] * s[i]
             - gains.eta[i] * gains.law.apply(s[i], gains.width[i]);
@@ -404,7 +409,7 @@ mod tests {
             rate: [0.1; 4],
             accel: [0.3; 4],
         };
-        let control = tracking_control(&airframe, &x, &reference, &gains).unwrap();
+        let control = tracking_control(&airframe, &x, &reference, &gains, &[false; 4]).unwrap();
         let dx = crate::physics::derivative(&airframe, &x, &control.u, &[0.0; 4], &[0.0; 4]);
         for i in 0..4 {
             let s_rate = gains.c[i] * (dx[position_index(i)] - reference.rate[i])
@@ -427,7 +432,7 @@ mod tests {
             0.0,
         ]);
         assert!(matches!(
-            tracking_control(&airframe, &upside_down, &reference, &gains),
+            tracking_control(&airframe, &upside_down, &reference, &gains, &[false; 4]),
             Err(ControlError::ThrustProjectionSingular { .. })
         ));
     }
