@@ -24,11 +24,11 @@ pub struct Scenario {
     pub controller: ControllerConfig,
     /// Initial plant state.
     pub x0: State,
-    /// Start time [s].
+    /// Start time (s).
     pub t0: f64,
-    /// Length of the run [s].
+    /// Length of the run (s).
     pub duration: f64,
-    /// Communication step [s].
+    /// Communication step (s).
     pub step: f64,
     /// Coupling order of the master.
     pub order: CouplingOrder,
@@ -53,7 +53,7 @@ impl Default for Scenario {
 /// The signals at one communication point.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Record {
-    /// Time [s].
+    /// Time (s).
     pub t: f64,
     /// Plant state.
     pub state: State,
@@ -123,7 +123,7 @@ pub fn simulate(scenario: &Scenario) -> Result<Vec<Record>, ControlError> {
     Ok(records)
 }
 
-/// Threshold of the recovery time [rad or m].
+/// Threshold of the recovery time (rad or m).
 pub const RECOVERY_THRESHOLD: f64 = 1e-3;
 
 /// Performance of one channel (MODEL.md "Metric definitions").
@@ -459,6 +459,21 @@ mod tests {
                         continue;
                     }
                 };
+                let peak_u = |from: f64| -> [f64; 4] {
+                    std::array::from_fn(|i| {
+                        records
+                            .iter()
+                            .filter(|r| r.t >= from)
+                            .map(|r| r.u[i].abs())
+                            .fold(0.0, f64::max)
+                    })
+                };
+                let show = |u: [f64; 4]| u.map(|v| format!("{v:.2e}")).join(", ");
+                println!(
+                    "<!-- {name} {order:?}: max |U| whole run [{}], after 6 s [{}] -->",
+                    show(peak_u(0.0)),
+                    show(peak_u(6.0))
+                );
                 for (channel, c) in CHANNELS.iter().zip(metrics(&records, 6.0, 5.0)) {
                     println!(
                         "| {name} | {order:?} | {channel} | {:.2e} | {:.3} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} |",

@@ -1,6 +1,6 @@
 //! Control laws, free of any FFI.
 //!
-//! - [`reference`]: the paper's reference trajectories and the external-reference option;
+//! - [`mod@reference`]: the paper's reference trajectories and the external-reference option;
 //! - [`smc`]: switching laws, the reaching-law SMC of eq. 13 and the gain scheduling `K(x)`;
 //! - [`nominal`]: the nominal model in closed loop with the nominal SMC;
 //! - [`observer`]: the disturbance observer of eq. 24-25, discretised without bias;
@@ -38,9 +38,9 @@ pub enum ControlError {
     NonFinite(&'static str),
     /// The requested time is not the controller's current time.
     TimeMismatch {
-        /// The controller's current time [s].
+        /// The controller's current time (s).
         controller: f64,
-        /// The time asked for [s].
+        /// The time asked for (s).
         requested: f64,
     },
     /// A step size that is not positive and finite.

@@ -13,9 +13,11 @@
 //! Gauss-Seidel masters set `y(t_k)` and then read `U(t_k)`: the sample is fresh (age 0).
 //! Jacobi masters (libcosim, ECOS, fmpy.ssp) read `U(t_k)` before setting `y(t_k)`, so the
 //! latest sample is `y(t_{k-1})` (age `T`). A sample older than the current time is
-//! predicted forward by its age with the nominal model, the estimate `d_hat` and the input
-//! that was actually held over that age, before the law is evaluated. The input held over a
-//! step is the last output returned at the start of that step (what the master applied).
+//! predicted forward by its age (at most one step) before the law is evaluated: each
+//! channel is a double integrator over a step, driven by the nominal drift, the input that
+//! was actually held (the last output returned at the start of the step, i.e. what the
+//! master applied), the measured acceleration residual of the previous interval (mass and
+//! inertia mismatch) and, in the kinematic row, `d_hat`.
 
 use super::ControlError;
 use super::nominal::NominalModel;
@@ -92,22 +94,22 @@ pub struct ControllerConfig {
     pub mode: Mode,
     /// Realisation of `sgn` in both the nominal and the actual-system law.
     pub switching: SwitchingLaw,
-    /// Surface slopes `c` (nominal surface `s` and actual surface `delta`) [1/s].
+    /// Surface slopes `c` (nominal surface `s` and actual surface `delta`) (1/s).
     pub c: [f64; 4],
-    /// Nominal proportional reaching gains `k` (eq. 13) [1/s].
+    /// Nominal proportional reaching gains `k` (eq. 13) (1/s).
     pub k: [f64; 4],
     /// Nominal switching reaching gains `eta` (eq. 13).
     pub eta: [f64; 4],
-    /// Linear gains on `delta` (the paper's `eta_i*delta_i` in eq. 21) [1/s].
+    /// Linear gains on `delta` (the paper's `eta_i*delta_i` in eq. 21) (1/s).
     pub lambda: [f64; 4],
-    /// Observer gains `h` [1/s].
+    /// Observer gains `h` (1/s).
     pub h: [f64; 4],
     /// Boundary-layer widths on `delta`.
     pub boundary: [f64; 4],
     /// Boundary-layer widths on the nominal `s`.
     pub nominal_boundary: [f64; 4],
     /// Largest slope `K/width` of the boundary layer on `delta`; the layer widens beyond
-    /// `boundary` when `K(x)` would exceed it (0 disables). [1/s]
+    /// `boundary` when `K(x)` would exceed it (0 disables). (1/s)
     pub max_switching_slope: [f64; 4],
     /// Largest `(lambda + K/width)*T` for a communication step `T`: above it both gains
     /// are scaled down so that the sampled loop stays stable at any step (0 disables).
@@ -222,7 +224,7 @@ impl ControllerConfig {
 /// What the controller outputs at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ControlOutput {
-    /// Control inputs `U1..U4` [N].
+    /// Control inputs `U1..U4` (N).
     pub u: [f64; 4],
     /// Disturbance estimate in use (0 in the modes without observer).
     pub d_hat: [f64; 4],
@@ -237,7 +239,7 @@ pub struct ControlOutput {
     pub delta: [f64; 4],
     /// Scheduled switching gains `K(x)`.
     pub gain: [f64; 4],
-    /// Age of the sample the output was computed from [s].
+    /// Age of the sample the output was computed from (s).
     pub sample_age: f64,
 }
 
@@ -373,7 +375,7 @@ impl NdoSmc {
         &self.config
     }
 
-    /// The controller's current time [s].
+    /// The controller's current time (s).
     pub fn time(&self) -> f64 {
         self.time
     }

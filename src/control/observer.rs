@@ -23,7 +23,7 @@ use crate::physics::{N_CHANNELS, State, position_index, rate_index};
 /// One consumed sample and the estimate after it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ObserverPoint {
-    /// Controller time at which the sample was consumed [s].
+    /// Controller time at which the sample was consumed (s).
     pub time: f64,
     /// The measured plant state.
     pub sample: State,
@@ -34,7 +34,7 @@ pub struct ObserverPoint {
 /// The disturbance observer of the four channels.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DisturbanceObserver {
-    /// Observer gains `h_i` [1/s].
+    /// Observer gains `h_i` (1/s).
     pub gain: [f64; 4],
     /// The point before the latest update, kept so that a corrected sample at the same
     /// time replaces the latest update instead of adding a zero-length interval.

@@ -1,7 +1,7 @@
 //! The reference trajectories `(phi_d, theta_d, psi_d, z_d)` and their derivatives.
 
 /// A reference value with its first and second time derivatives, per channel
-/// (roll, pitch, yaw [rad], altitude [m]).
+/// (roll, pitch, yaw (rad), altitude (m)).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ReferenceSample {
     /// Reference positions.
@@ -55,7 +55,7 @@ pub enum Reference {
     /// order ([`ReferenceSample::extrapolated`]), which is exact for a reference that is
     /// quadratic over a step and keeps the nominal model smooth inside a step.
     External {
-        /// Controller time at which `sample` was set [s].
+        /// Controller time at which `sample` was set (s).
         time: f64,
         /// The value set.
         sample: ReferenceSample,

@@ -81,7 +81,7 @@ pub struct TrackingGains {
 /// Output of [`tracking_control`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TrackingControl {
-    /// Control inputs `U1..U4` [N].
+    /// Control inputs `U1..U4` (N).
     pub u: [f64; 4],
     /// Sliding variables `s_i = c_i*e_i + (r_i - ref_i')`.
     pub s: [f64; 4],

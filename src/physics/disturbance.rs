@@ -12,13 +12,13 @@ use super::quadrotor::Airframe;
 pub struct DisturbanceProfile {
     /// Whether the profile is applied at all.
     pub enabled: bool,
-    /// Injection time [s].
+    /// Injection time (s).
     pub onset: f64,
-    /// Amplitudes of the mismatched disturbances `d1..d4` (kinematic rows) [rad/s, m/s].
+    /// Amplitudes of the mismatched disturbances `d1..d4` (kinematic rows) (rad/s, m/s).
     pub mismatched_amplitude: [f64; 4],
-    /// Amplitudes of the matched disturbances `D1..D4` (rate rows) [rad/s2, m/s2].
+    /// Amplitudes of the matched disturbances `D1..D4` (rate rows) (rad/s2, m/s2).
     pub matched_amplitude: [f64; 4],
-    /// Angular frequency of the sine [rad/s].
+    /// Angular frequency of the sine (rad/s).
     pub omega: f64,
     /// `false`: jump to the running sine at the onset; `true`: sine restarted at the onset.
     pub smooth_start: bool,
@@ -92,7 +92,7 @@ pub struct InertiaVariation {
     pub enabled: bool,
     /// Amplitudes in percent of `Ixx, Iyy, Izz, m`.
     pub alpha_percent: [f64; 4],
-    /// Angular frequency [rad/s].
+    /// Angular frequency (rad/s).
     pub omega: f64,
 }
 

@@ -16,7 +16,7 @@ pub struct Plant {
     pub disturbance: DisturbanceProfile,
     /// Time-varying inertia and mass (eq. 38).
     pub inertia: InertiaVariation,
-    /// Largest RK4 sub-step [s].
+    /// Largest RK4 sub-step (s).
     pub max_step: f64,
 }
 

@@ -42,21 +42,21 @@ pub const fn rate_index(channel: usize) -> usize {
 /// Physical parameters of the airframe (Table 1 of the paper).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Airframe {
-    /// Mass [kg].
+    /// Mass (kg).
     pub m: f64,
-    /// Gravitational acceleration [m/s2].
+    /// Gravitational acceleration (m/s2).
     pub g: f64,
-    /// Rotor inertia [kg.m2].
+    /// Rotor inertia (kg.m2).
     pub jr: f64,
-    /// Moment of inertia about the body x axis [kg.m2].
+    /// Moment of inertia about the body x axis (kg.m2).
     pub ixx: f64,
-    /// Moment of inertia about the body y axis [kg.m2].
+    /// Moment of inertia about the body y axis (kg.m2).
     pub iyy: f64,
-    /// Moment of inertia about the body z axis [kg.m2].
+    /// Moment of inertia about the body z axis (kg.m2).
     pub izz: f64,
-    /// Arm length [m]; it sits inside `b1..b3`, so the moment of input `U` is `l*U`.
+    /// Arm length (m); it sits inside `b1..b3`, so the moment of input `U` is `l*U`.
     pub l: f64,
-    /// Relative rotor speed of the gyroscopic terms [rad/s]; 0 for balanced rotors.
+    /// Relative rotor speed of the gyroscopic terms (rad/s); 0 for balanced rotors.
     pub omega_r: f64,
 }
 
@@ -124,7 +124,7 @@ impl Airframe {
         [b1, b2, b3, b4 * x[0].cos() * x[2].cos()]
     }
 
-    /// The thrust that balances gravity in level flight, `m*g` [N].
+    /// The thrust that balances gravity in level flight, `m*g` (N).
     pub fn hover_thrust(&self) -> f64 {
         self.m * self.g
     }
@@ -159,7 +159,7 @@ pub fn thrust_projection(x: &State) -> f64 {
     x[0].cos() * x[2].cos()
 }
 
-/// dx/dt for input `u` [N], mismatched disturbance `d` (kinematic rows) and matched
+/// dx/dt for input `u` (N), mismatched disturbance `d` (kinematic rows) and matched
 /// disturbance `dm` (rate rows).
 pub fn derivative(a: &Airframe, x: &State, u: &[f64; 4], d: &[f64; 4], dm: &[f64; 4]) -> State {
     from_array(derivative_of(a, as_array(x), u, d, dm))
