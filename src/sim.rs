@@ -313,9 +313,13 @@ mod tests {
         let worst = gauss_seidel
             .iter()
             .zip(&jacobi)
-            .map(|(a, b)| (a.state - b.state).amax())
+            .map(|(a, b)| {
+                (0..4)
+                    .map(|i| (a.error()[i] - b.error()[i]).abs())
+                    .fold(0.0, f64::max)
+            })
             .fold(0.0, f64::max);
-        assert!(worst < 1e-6, "largest state difference {worst:e}");
+        assert!(worst < 1e-7, "largest position difference {worst:e}");
     }
 
     #[test]
@@ -440,10 +444,15 @@ mod tests {
             ),
             ("default, 10 ms step", default, 1e-2),
         ];
+        println!("Per metric: phi / theta / psi / z (rad, rad, rad, m).");
+        println!();
         println!(
-            "| case | order | channel | steady err | recovery [s] | peak after 6 s | IAE | RMS err | TV(U)/s | RMS d-d_hat |"
+            "| case | order | steady error | recovery (s) | peak after 6 s | RMS error after 6 s | TV(U)/s, last 5 s | RMS d - d_hat |"
         );
-        println!("|---|---|---|---|---|---|---|---|---|---|");
+        println!("|---|---|---|---|---|---|---|---|");
+        let join =
+            |values: [f64; 4], digits: usize| values.map(|v| format!("{v:.digits$e}")).join(" / ");
+        let mut peaks = Vec::new();
         for (name, config, step) in cases {
             for order in [CouplingOrder::GaussSeidel, CouplingOrder::Jacobi] {
                 let scenario = Scenario {
@@ -455,10 +464,25 @@ mod tests {
                 let records = match simulate(&scenario) {
                     Ok(records) => records,
                     Err(e) => {
-                        println!("| {name} | {order:?} | all | {e} | | | | | | |");
+                        println!("| {name} | {order:?} | {e} | | | | | |");
                         continue;
                     }
                 };
+                let m = metrics(&records, 6.0, 5.0);
+                let pick = |f: fn(&ChannelMetrics) -> f64| -> [f64; 4] {
+                    std::array::from_fn(|i| f(&m[i]))
+                };
+                let recovery = pick(|c| c.recovery_time)
+                    .map(|v| format!("{v:.3}"))
+                    .join(" / ");
+                println!(
+                    "| {name} | {order:?} | {} | {recovery} | {} | {} | {} | {} |",
+                    join(pick(|c| c.steady_state_error), 1),
+                    join(pick(|c| c.peak_after_onset), 1),
+                    join(pick(|c| c.rms_error), 1),
+                    join(pick(|c| c.chattering), 1),
+                    join(pick(|c| c.rms_observer_error), 1),
+                );
                 let peak_u = |from: f64| -> [f64; 4] {
                     std::array::from_fn(|i| {
                         records
@@ -468,25 +492,18 @@ mod tests {
                             .fold(0.0, f64::max)
                     })
                 };
-                let show = |u: [f64; 4]| u.map(|v| format!("{v:.2e}")).join(", ");
-                println!(
-                    "<!-- {name} {order:?}: max |U| whole run [{}], after 6 s [{}] -->",
-                    show(peak_u(0.0)),
-                    show(peak_u(6.0))
-                );
-                for (channel, c) in CHANNELS.iter().zip(metrics(&records, 6.0, 5.0)) {
-                    println!(
-                        "| {name} | {order:?} | {channel} | {:.2e} | {:.3} | {:.2e} | {:.2e} | {:.2e} | {:.2e} | {:.2e} |",
-                        c.steady_state_error,
-                        c.recovery_time,
-                        c.peak_after_onset,
-                        c.iae,
-                        c.rms_error,
-                        c.chattering,
-                        c.rms_observer_error
-                    );
-                }
+                peaks.push(format!(
+                    "| {name} | {order:?} | {} | {} |",
+                    join(peak_u(0.0), 2),
+                    join(peak_u(6.0), 2)
+                ));
             }
+        }
+        println!();
+        println!("| case | order | max abs U, whole run (N) | max abs U after 6 s (N) |");
+        println!("|---|---|---|---|");
+        for line in peaks {
+            println!("{line}");
         }
     }
 }

@@ -15,7 +15,7 @@ pub mod reference;
 mod serial;
 pub mod smc;
 
-pub use ndosmc::{ControlOutput, ControllerConfig, Mode, NdoSmc};
+pub use ndosmc::{ControlOutput, ControllerConfig, Mode, NdoSmc, SERIALIZED_LEN};
 pub use nominal::NominalModel;
 pub use observer::DisturbanceObserver;
 pub use reference::{Reference, ReferenceSample, paper_reference};

@@ -52,6 +52,9 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 /// Format version written first by [`NdoSmc::save`].
 const SERIAL_VERSION: f64 = 1.0;
 
+/// Number of `f64`s [`NdoSmc::save`] appends (fixed for a format version).
+pub const SERIALIZED_LEN: usize = 142;
+
 /// Which control law drives the plant (the controller FMU's `mode` parameter).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Mode {
@@ -864,6 +867,7 @@ mod tests {
             let _ = c.output(t).unwrap();
             let mut buffer = Vec::new();
             c.save(&mut buffer);
+            assert_eq!(buffer.len(), SERIALIZED_LEN);
             let mut restored = NdoSmc::load(&buffer).unwrap();
             assert_eq!(restored, c);
             let mut clone = c.clone();
