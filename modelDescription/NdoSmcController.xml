@@ -1,12 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{cbb3a3d9-1f6e-d886-5d96-e4a633e9a08a}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{564c2be4-861b-3769-9082-b240fc41b5a3}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NdoSmcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
-    </Unit>
-    <Unit name="s">
-      <BaseUnit s="1"/>
     </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
@@ -218,16 +215,16 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="c1" valueReference="56" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (roll)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="1e-12" start="30.0"/>
+      <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
     <ScalarVariable name="c2" valueReference="57" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (pitch)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="1e-12" start="30.0"/>
+      <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
     <ScalarVariable name="c3" valueReference="58" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (yaw)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="1e-12" start="30.0"/>
+      <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
     <ScalarVariable name="c4" valueReference="59" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (altitude)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="1e-12" start="30.0"/>
+      <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
     <ScalarVariable name="k1" valueReference="60" description="Proportional reaching gain k of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="5.0"/>
@@ -397,8 +394,8 @@
     <ScalarVariable name="omega_r" valueReference="115" description="Relative rotor speed assumed by the nominal model of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="nominal_max_step" valueReference="116" description="Largest RK4 sub-step of the nominal model" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-7" max="1.0" start="0.001"/>
+    <ScalarVariable name="sampled_gain_limit" valueReference="116" description="Largest (lambda + K/width)*T for a communication step T; above it both gains are scaled down so that the sampled loop stays stable (0: no limit)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

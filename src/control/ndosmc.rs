@@ -471,16 +471,19 @@ impl NdoSmc {
 
     /// The latest sample, predicted forward to the current time when it is older.
     ///
-    /// The prediction covers at most the last step, the only interval over which the held
-    /// input is known; a sample older than that (a plant whose outputs did not change
-    /// bitwise) is not extrapolated further.
+    /// Only a sample exactly one step old is predicted (the Jacobi case): the last step is
+    /// the only interval over which the held input is known. A sample older than that
+    /// (a master feeding the same values again and again, e.g. an open-loop input table) is
+    /// used as it is: extrapolating it with the control that reacts to the extrapolation
+    /// would close a loop through the prediction alone.
     fn plant_state_now(&self, d_hat: &[f64; 4]) -> (State, f64) {
         let latest = &self.observer.latest;
         let age = (self.time - latest.time).max(0.0);
-        let horizon = age.min(self.last_step);
-        if !(self.config.predict_stale_samples && horizon > 0.0) {
+        let one_step_old = age > 0.0 && age <= self.last_step * (1.0 + 1e-9);
+        if !(self.config.predict_stale_samples && one_step_old) {
             return (latest.sample, age);
         }
+        let horizon = age;
         // Nominal dynamics with the held input: exact for a double integrator, which is
         // what each channel is over one step.
         let airframe = &self.config.airframe;

@@ -117,7 +117,7 @@ impl ControllerFmu {
             vr::IZZ => &mut a.izz,
             vr::L => &mut a.l,
             vr::OMEGA_R => &mut a.omega_r,
-            vr::NOMINAL_MAX_STEP => &mut self.config.nominal_max_step,
+            vr::SAMPLED_GAIN_LIMIT => &mut self.config.sampled_gain_limit,
             _ => return None,
         })
     }

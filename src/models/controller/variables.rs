@@ -124,7 +124,7 @@ pub mod vr {
     pub const IZZ: u32 = 113;
     pub const L: u32 = 114;
     pub const OMEGA_R: u32 = 115;
-    pub const NOMINAL_MAX_STEP: u32 = 116;
+    pub const SAMPLED_GAIN_LIMIT: u32 = 116;
 }
 
 const POSITIVE: f64 = 1e-12;
@@ -215,10 +215,10 @@ pub const VARIABLES: &[Variable] = &[
     Variable::integer_parameter(vr::SWITCHING, "switching", 1, "Realisation of sgn: 0 sign function, 1 boundary layer sat(x/width)").range(0.0, 1.0),
     Variable::boolean_parameter(vr::USE_EXTERNAL_REFERENCE, "use_external_reference", false, "Track the reference inputs *_ref_ext instead of the paper's reference"),
     Variable::boolean_parameter(vr::PREDICT_STALE_SAMPLES, "predict_stale_samples", true, "When the measurement is older than the controller time (Jacobi masters), predict it forward by its age"),
-    Variable::real_parameter(vr::C1, "c1", "1/s", 30.0, "Surface slope c of s = c*e + e' and delta = c*zeta + zeta' (roll)").range(POSITIVE, INF),
-    Variable::real_parameter(vr::C2, "c2", "1/s", 30.0, "Surface slope c of s = c*e + e' and delta = c*zeta + zeta' (pitch)").range(POSITIVE, INF),
-    Variable::real_parameter(vr::C3, "c3", "1/s", 30.0, "Surface slope c of s = c*e + e' and delta = c*zeta + zeta' (yaw)").range(POSITIVE, INF),
-    Variable::real_parameter(vr::C4, "c4", "1/s", 30.0, "Surface slope c of s = c*e + e' and delta = c*zeta + zeta' (altitude)").range(POSITIVE, INF),
+    Variable::real_parameter(vr::C1, "c1", "1/s", 50.0, "Surface slope c of s = c*e + e' and delta = c*zeta + zeta' (roll)").range(POSITIVE, INF),
+    Variable::real_parameter(vr::C2, "c2", "1/s", 50.0, "Surface slope c of s = c*e + e' and delta = c*zeta + zeta' (pitch)").range(POSITIVE, INF),
+    Variable::real_parameter(vr::C3, "c3", "1/s", 50.0, "Surface slope c of s = c*e + e' and delta = c*zeta + zeta' (yaw)").range(POSITIVE, INF),
+    Variable::real_parameter(vr::C4, "c4", "1/s", 50.0, "Surface slope c of s = c*e + e' and delta = c*zeta + zeta' (altitude)").range(POSITIVE, INF),
     Variable::real_parameter(vr::K_GAIN1, "k1", "1/s", 5.0, "Proportional reaching gain k of the nominal SMC, eq. 13 (roll)").range(0.0, INF),
     Variable::real_parameter(vr::K_GAIN2, "k2", "1/s", 5.0, "Proportional reaching gain k of the nominal SMC, eq. 13 (pitch)").range(0.0, INF),
     Variable::real_parameter(vr::K_GAIN3, "k3", "1/s", 5.0, "Proportional reaching gain k of the nominal SMC, eq. 13 (yaw)").range(0.0, INF),
@@ -275,7 +275,7 @@ pub const VARIABLES: &[Variable] = &[
     Variable::real_parameter(vr::IZZ, "Izz", "kg.m2", 3.73e-4, "Nominal moment of inertia about z of the controller's model").range(POSITIVE, INF),
     Variable::real_parameter(vr::L, "l", "m", 0.225, "Nominal arm length of the controller's model").range(POSITIVE, INF),
     Variable::real_parameter(vr::OMEGA_R, "omega_r", "rad/s", 0.0, "Relative rotor speed assumed by the nominal model of the controller's model").range(-INF, INF),
-    Variable::real_parameter(vr::NOMINAL_MAX_STEP, "nominal_max_step", "s", 1e-3, "Largest RK4 sub-step of the nominal model").range(1e-7, 1.0),
+    Variable::real_parameter(vr::SAMPLED_GAIN_LIMIT, "sampled_gain_limit", "1", 1.0, "Largest (lambda + K/width)*T for a communication step T; above it both gains are scaled down so that the sampled loop stays stable (0: no limit)").range(0.0, INF),
 ];
 
 /// The `NdoSmcController` FMU's description.

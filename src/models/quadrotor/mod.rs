@@ -253,6 +253,21 @@ mod tests {
     }
 
     #[test]
+    fn table_start_values_are_the_physics_defaults() {
+        let mut model = QuadrotorFmu::new();
+        for v in variables::VARIABLES {
+            match v.start {
+                Start::Real(Some(x)) => model.set_real(v.vr, x),
+                Start::Boolean(Some(b)) => model.set_boolean(v.vr, b),
+                _ => {}
+            }
+        }
+        assert_eq!(model.plant.airframe, Airframe::default());
+        assert_eq!(model.plant.disturbance, DisturbanceProfile::default());
+        assert_eq!(model.plant.inertia, InertiaVariation::default());
+    }
+
+    #[test]
     fn every_real_variable_is_readable() {
         let model = QuadrotorFmu::new();
         for v in variables::VARIABLES {
