@@ -844,6 +844,38 @@ mod tests {
     }
 
     #[test]
+    fn a_measurement_held_for_many_steps_is_not_extrapolated() {
+        // An open-loop input table feeds the same values at every step; the control must
+        // stay bounded in every mode (a prediction of the old sample through the control
+        // reacting to it would close a loop of its own).
+        for mode in [Mode::TraditionalSmc, Mode::GainScheduledSmc, Mode::Ndosmc] {
+            let mut c = NdoSmc::new(ControllerConfig {
+                mode,
+                ..ControllerConfig::default()
+            })
+            .unwrap();
+            let held = from_array([0.05, 0.0, -0.02, 0.1, 0.1, 0.0, 1.9, 0.0]);
+            c.initialize(0.0, &held).unwrap();
+            let mut first = None;
+            for k in 0..10_000 {
+                let t = k as f64 * 1e-3;
+                c.set_measurement(&held);
+                let out = c.output(t).unwrap();
+                assert!(
+                    out.u.iter().all(|u| u.is_finite()),
+                    "{mode:?} at {t}: {:?}",
+                    out.u
+                );
+                if k == 2 {
+                    first = Some(out.sample_age);
+                }
+                c.advance(t, 1e-3).unwrap();
+            }
+            assert!(first.is_some_and(|age| age > 1e-3), "the held sample ages");
+        }
+    }
+
+    #[test]
     fn a_new_sample_before_the_first_step_reinitializes() {
         let mut c = started();
         c.set_measurement(&hover_state());
