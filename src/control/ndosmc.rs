@@ -855,12 +855,15 @@ mod tests {
             })
             .unwrap();
             let held = from_array([0.05, 0.0, -0.02, 0.1, 0.1, 0.0, 1.9, 0.0]);
-            c.initialize(0.0, &held).unwrap();
+            // As fmpy's simulate_fmu with an input table: initialized at the start values,
+            // then at every step the same inputs are set, the step taken, the outputs read.
+            c.initialize(0.0, &State::zeros()).unwrap();
             let mut first = None;
             for k in 0..10_000 {
                 let t = k as f64 * 1e-3;
                 c.set_measurement(&held);
-                let out = c.output(t).unwrap();
+                c.advance(t, 1e-3).unwrap();
+                let out = c.output(t + 1e-3).unwrap();
                 assert!(
                     out.u.iter().all(|u| u.is_finite()),
                     "{mode:?} at {t}: {:?}",
@@ -869,7 +872,6 @@ mod tests {
                 if k == 2 {
                     first = Some(out.sample_age);
                 }
-                c.advance(t, 1e-3).unwrap();
             }
             assert!(first.is_some_and(|age| age > 1e-3), "the held sample ages");
         }
