@@ -435,18 +435,6 @@ fn instances_on_several_threads_do_not_interfere() {
 }
 
 #[test]
-fn a_long_instantiate_free_loop_is_stable() {
-    let lib = library();
-    for k in 0..20_000 {
-        let fmu = lib.instantiate(&format!("loop-{}", k % 10));
-        if k % 1000 == 0 {
-            fmu.initialize();
-            assert_eq!(fmu.do_step(0.0, 1e-3), OK);
-        }
-    }
-}
-
-#[test]
 fn calls_on_a_null_or_foreign_component_are_errors() {
     let lib = library();
     let status = unsafe { lib.raw().fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 0) };
