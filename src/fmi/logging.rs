@@ -45,11 +45,17 @@ impl Severity {
         }
     }
 
-    fn category_index(self) -> usize {
-        LOG_CATEGORIES
-            .iter()
-            .position(|(name, _)| *name == self.category())
-            .unwrap_or(0)
+    /// Position of the category in [`LOG_CATEGORIES`] (checked by a test): a match, not a
+    /// search, since every call asks whether call tracing is on.
+    const fn category_index(self) -> usize {
+        match self {
+            Severity::Warning => 0,
+            Severity::Discard => 1,
+            Severity::Error => 2,
+            Severity::Fatal => 3,
+            Severity::Event => 4,
+            Severity::Call => 5,
+        }
     }
 }
 
@@ -170,4 +176,26 @@ pub(crate) fn log_raw(
 /// A C string from any Rust string: an interior NUL (which C cannot carry) becomes U+FFFD.
 pub fn to_c_string(text: &str) -> CString {
     CString::new(text.replace('\0', "\u{FFFD}")).unwrap_or_default()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn category_indices_match_the_declared_categories() {
+        for severity in [
+            Severity::Event,
+            Severity::Call,
+            Severity::Warning,
+            Severity::Discard,
+            Severity::Error,
+            Severity::Fatal,
+        ] {
+            assert_eq!(
+                LOG_CATEGORIES[severity.category_index()].0,
+                severity.category()
+            );
+        }
+    }
 }

@@ -1,6 +1,10 @@
 //! One 1 ms communication step of the plant: the physics alone, the model behind the FMI
 //! trait, and `fmi2DoStep` through the C ABI of the built shared library. The ratio of the
 //! last to the first is what the FMI layer costs (target: under 10 %).
+//!
+//! All three follow the same trajectory, the default experiment's first 20 s (hover thrust,
+//! disturbance at 6 s, inertia variation), restarted every 20 000 steps so that the cost of
+//! `sin`/`cos` does not drift with ever larger states and times.
 
 #[path = "../../../tests/common/fmi_harness.rs"]
 mod harness;
@@ -14,6 +18,8 @@ use ndosmc::models::quadrotor::variables::vr;
 use ndosmc::physics::{Airframe, DisturbanceProfile, InertiaVariation, Plant, State};
 
 const H: f64 = 1e-3;
+/// Steps before the trajectory restarts from t = 0.
+const PERIOD: usize = 20_000;
 
 fn steps(c: &mut Criterion) {
     let mut group = c.benchmark_group("quadrotor 1 ms step");
@@ -24,14 +30,17 @@ fn steps(c: &mut Criterion) {
         inertia: InertiaVariation::default(),
         max_step: 1e-4,
     };
-    let u = [1e-4, -1e-4, 5e-5, 1.77];
+    let u = [0.0, 0.0, 0.0, plant.airframe.hover_thrust()];
     let d_ext = [0.0; 4];
     let mut x = State::zeros();
-    let mut t = 0.0;
+    let mut k = 0;
     group.bench_function("physics Plant::advance", |b| {
         b.iter(|| {
-            x = plant.advance(black_box(&x), t, H, &u, &d_ext);
-            t += H;
+            if k == PERIOD {
+                (x, k) = (State::zeros(), 0);
+            }
+            x = plant.advance(black_box(&x), k as f64 * H, H, &u, &d_ext);
+            k += 1;
         })
     });
 
@@ -41,12 +50,18 @@ fn steps(c: &mut Criterion) {
             model.set_real(v.vr, s);
         }
     }
+    let start = model.clone();
     model.initialize(0.0).expect("initialize");
-    let mut t = 0.0;
+    let mut k = 0;
     group.bench_function("model Model::do_step", |b| {
         b.iter(|| {
-            model.do_step(black_box(t), H).expect("step");
-            t += H;
+            if k == PERIOD {
+                model = start.clone();
+                model.initialize(0.0).expect("initialize");
+                k = 0;
+            }
+            model.do_step(black_box(k as f64 * H), H).expect("step");
+            k += 1;
         })
     });
 
