@@ -131,3 +131,19 @@ fn plant_outputs_have_no_direct_feedthrough_except_the_external_disturbances() {
         );
     }
 }
+
+#[test]
+fn the_python_paper_preset_is_the_rust_one() {
+    let path = format!(
+        "{}/python/src/ndosmc_sim/paper_preset.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let committed = std::fs::read_to_string(&path).unwrap_or_default();
+    let generated =
+        models::ControllerFmu::preset_json(&ndosmc::control::ControllerConfig::paper());
+    assert!(
+        committed == generated,
+        "{path} is out of date with ControllerConfig::paper(); refresh it with \
+         `cargo run --bin fmu-pack -- --presets python/src/ndosmc_sim`"
+    );
+}

@@ -3,6 +3,7 @@
 //! ```text
 //! fmu-pack [--lib-dir DIR] [--out DIR]      write DIR/<Model>.fmu for every model
 //! fmu-pack --model-descriptions DIR         write DIR/<Model>.xml (the committed copies)
+//! fmu-pack --presets DIR                    write DIR/paper_preset.json, the paper's controller gains
 //! ```
 //!
 //! `--lib-dir` is where Cargo put the `.so` files (default: `target/release` of the
@@ -96,6 +97,7 @@ fn run(args: &[String]) -> Result<(), String> {
     let mut lib_dir = default_lib_dir();
     let mut out_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("dist");
     let mut descriptions_dir = None;
+    let mut presets_dir = None;
     let mut rest = args.iter();
     while let Some(flag) = rest.next() {
         let mut value = || {
@@ -107,6 +109,7 @@ fn run(args: &[String]) -> Result<(), String> {
             "--lib-dir" => lib_dir = value()?,
             "--out" => out_dir = value()?,
             "--model-descriptions" => descriptions_dir = Some(value()?),
+            "--presets" => presets_dir = Some(value()?),
             "-h" | "--help" => {
                 println!(
                     "fmu-pack [--lib-dir DIR] [--out DIR] | fmu-pack --model-descriptions DIR"
@@ -115,6 +118,14 @@ fn run(args: &[String]) -> Result<(), String> {
             }
             other => return Err(format!("unknown argument {other}")),
         }
+    }
+    if let Some(dir) = presets_dir {
+        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let path = dir.join("paper_preset.json");
+        let json = models::ControllerFmu::preset_json(&ndosmc::control::ControllerConfig::paper());
+        std::fs::write(&path, json).map_err(|e| format!("{}: {e}", path.display()))?;
+        println!("wrote {}", path.display());
+        return Ok(());
     }
     if let Some(dir) = descriptions_dir {
         std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;

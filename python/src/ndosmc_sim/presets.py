@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import json
 from enum import IntEnum
+from pathlib import Path
 from types import MappingProxyType
 
 from ndosmc_sim.fmu import ParamValue
@@ -25,23 +27,13 @@ MODE_LABELS: dict[Mode, str] = {
     Mode.NDOSMC: "NDOSMC",
 }
 
-#: Section 4 of the paper: c = (20, 14, 14, 14), eta = (2, 1, 1.8, 2), h = 30, pure sign.
+#: Section 4 of the paper: c = (20, 14, 14, 14), eta = (2, 1, 1.8, 2) (also the linear gain on
+#: delta, as in eq. 21), h = 30, pure sign, no boundary layer. The values are those of the Rust
+#: ``ControllerConfig::paper()``, written to ``paper_preset.json`` by
+#: ``cargo run --bin fmu-pack -- --presets python/src/ndosmc_sim`` (a Rust test checks the
+#: file is current); only the parameters that differ from the FMU's defaults are listed.
 PAPER: MappingProxyType[str, ParamValue] = MappingProxyType(
-    {
-        "c1": 20.0,
-        "c2": 14.0,
-        "c3": 14.0,
-        "c4": 14.0,
-        "eta1": 2.0,
-        "eta2": 1.0,
-        "eta3": 1.8,
-        "eta4": 2.0,
-        "h1": 30.0,
-        "h2": 30.0,
-        "h3": 30.0,
-        "h4": 30.0,
-        "switching": 0,
-    }
+    json.loads((Path(__file__).with_name("paper_preset.json")).read_text(encoding="utf-8"))
 )
 
 #: The FMU's own defaults are the project's tuning.

@@ -14,6 +14,17 @@ use variables::vr;
 /// Design decisions of the controller, for `documentation/index.html`.
 pub const NOTES_HTML: &str = include_str!("notes.html");
 
+/// A parameter value of a preset.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PresetValue {
+    /// A Real parameter.
+    Real(f64),
+    /// An Integer parameter.
+    Integer(i32),
+    /// A Boolean parameter.
+    Boolean(bool),
+}
+
 /// State of one `NdoSmcController` instance.
 #[derive(Clone, Debug)]
 pub struct ControllerFmu {
@@ -46,6 +57,54 @@ impl ControllerFmu {
     /// The controller's parameters as currently set.
     pub fn config(&self) -> &ControllerConfig {
         &self.config
+    }
+
+    /// The FMU's parameter values that `config` gives and the table's start values do not,
+    /// as `name = value` pairs in table order: a preset such as the paper's gains
+    /// ([`ControllerConfig::paper`]) in the terms a master sets.
+    pub fn preset_values(config: &ControllerConfig) -> Vec<(&'static str, PresetValue)> {
+        let defaults = Self::new();
+        let preset = Self {
+            config: *config,
+            ..Self::new()
+        };
+        variables::VARIABLES
+            .iter()
+            .filter(|v| v.causality == crate::fmi::spec::Causality::Parameter)
+            .filter_map(|v| {
+                let (old, new) = match v.start {
+                    crate::fmi::spec::Start::Real(_) => (
+                        PresetValue::Real(defaults.get_real(v.vr)),
+                        PresetValue::Real(preset.get_real(v.vr)),
+                    ),
+                    crate::fmi::spec::Start::Integer(_) => (
+                        PresetValue::Integer(defaults.get_integer(v.vr)),
+                        PresetValue::Integer(preset.get_integer(v.vr)),
+                    ),
+                    crate::fmi::spec::Start::Boolean(_) => (
+                        PresetValue::Boolean(defaults.get_boolean(v.vr)),
+                        PresetValue::Boolean(preset.get_boolean(v.vr)),
+                    ),
+                };
+                (old != new).then_some((v.name, new))
+            })
+            .collect()
+    }
+
+    /// [`Self::preset_values`] as a JSON object.
+    pub fn preset_json(config: &ControllerConfig) -> String {
+        let entries: Vec<String> = Self::preset_values(config)
+            .iter()
+            .map(|(name, value)| {
+                let text = match value {
+                    PresetValue::Real(x) => format!("{x:?}"),
+                    PresetValue::Integer(i) => i.to_string(),
+                    PresetValue::Boolean(b) => b.to_string(),
+                };
+                format!("  \"{name}\": {text}")
+            })
+            .collect();
+        format!("{{\n{}\n}}\n", entries.join(",\n"))
     }
 
     fn controller_mut(&mut self) -> Result<&mut NdoSmc, String> {
@@ -390,6 +449,20 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_paper_preset_sets_the_papers_gains() {
+        let values = ControllerFmu::preset_values(&ControllerConfig::paper());
+        let get = |name: &str| values.iter().find(|(n, _)| *n == name).map(|(_, v)| *v);
+        assert_eq!(get("c1"), Some(PresetValue::Real(20.0)));
+        assert_eq!(get("c2"), Some(PresetValue::Real(14.0)));
+        assert_eq!(get("h3"), Some(PresetValue::Real(30.0)));
+        assert_eq!(get("lambda3"), Some(PresetValue::Real(1.8)));
+        assert_eq!(get("switching"), Some(PresetValue::Integer(0)));
+        // eta is the paper's and the default's: not repeated.
+        assert_eq!(get("eta1"), None);
+        assert!(ControllerFmu::preset_values(&ControllerConfig::default()).is_empty());
     }
 
     #[test]
