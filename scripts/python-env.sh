@@ -45,7 +45,7 @@ rm -f "$stamp"
 # install also gets the pinned setuptools/wheel.
 export PIP_CONSTRAINT="$constraints"
 export PIP_DISABLE_PIP_VERSION_CHECK=1
-"$venv/bin/python" -m pip install --quiet -c "$constraints" -e "$root/python[dev]"
-"$venv/bin/python" -c 'import ndosmc_sim, fmpy, libcosimpy, fmu_manipulation_toolbox'
+"$venv/bin/python" -m pip install --quiet -c "$constraints" -e "$root/python[dev,ecos]"
+"$venv/bin/python" -c 'import ndosmc_sim, fmpy, libcosimpy, ecospy, fmu_manipulation_toolbox, dask.distributed, pythonfmu'
 echo "$want" > "$stamp"
 echo "python-env: installed ndosmc-sim into $venv"

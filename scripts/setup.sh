@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Everything the project needs, from a fresh Debian machine with Rust and Python 3:
-#   1. Debian packages (libclang-dev for fmi-sys's bindgen; python3-venv) when missing;
+#   1. Debian packages (libclang-dev for fmi-sys's bindgen, libtbb12 for ecospy, python3-venv)
+#      when missing;
 #   2. both FMUs built in release mode and packaged into dist/;
 #   3. the Python virtual environment .venv with every dependency pinned.
 # Idempotent and quick when nothing changed.
@@ -11,6 +12,8 @@ cd "$root"
 
 need_packages=()
 dpkg -s libclang-dev >/dev/null 2>&1 || need_packages+=(libclang-dev)
+# ecospy (the ECOS master used in the tests and benchmarks) links against TBB.
+dpkg -s libtbb12 >/dev/null 2>&1 || need_packages+=(libtbb12)
 python3 -c 'import ensurepip, venv' >/dev/null 2>&1 || need_packages+=(python3-venv)
 if ((${#need_packages[@]})); then
     echo "setup: installing Debian packages: ${need_packages[*]}"

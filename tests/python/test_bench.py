@@ -101,8 +101,8 @@ def test_numpy_port_reproduces_the_fmus(
 
 
 def test_ecos_native_master(plant_fmu: Path, controller_fmu: Path) -> None:
-    if not bench.ecos_available():
-        pytest.skip("ecospy is not installed (optional extra 'ecos': pip install ecospy==0.7.2)")
+    # scripts/python-env.sh installs ecospy (extra 'ecos'); its absence is a failure.
+    assert bench.ecos_available(), "ecospy is not installed: run scripts/python-env.sh"
     run = bench.run_ecos(plant_fmu, controller_fmu, STOP, 1e-3)
     assert run.loop_s > 0
     assert math.isfinite(run.setup_s)

@@ -34,20 +34,26 @@ RUNS, STOP, FAIL = 6, 8.0, 3
 
 
 @pytest.fixture(scope="module")
-def client(plant_fmu: Path, controller_fmu: Path) -> Iterator[Any]:
+def client(
+    plant_fmu: Path, controller_fmu: Path, tmp_path_factory: pytest.TempPathFactory
+) -> Iterator[Any]:
     """A LocalCluster with 2 single-threaded worker processes for this module."""
     import logging
 
+    import dask
     from dask.distributed import Client, LocalCluster
 
     del plant_fmu, controller_fmu  # the FMUs must exist before workers start
+    scratch = str(tmp_path_factory.mktemp("dask"))
     with (
+        dask.config.set({"temporary-directory": scratch}),
         LocalCluster(
             n_workers=2,
             threads_per_worker=1,
             processes=True,
             dashboard_address=None,
             silence_logs=logging.ERROR,
+            local_directory=scratch,
         ) as cluster,
         Client(cluster) as c,
     ):

@@ -1,4 +1,4 @@
-"""Command line interface: ``ndosmc {paper,simulate,ssp,validate}``."""
+"""Command line interface: ``ndosmc {paper,simulate,ssp,validate,sweep,bench}``."""
 
 from __future__ import annotations
 
@@ -127,6 +127,106 @@ def _cmd_validate(args: argparse.Namespace) -> int:
     return 1 if failed else 0
 
 
+def _int_list(text: str) -> tuple[int, ...]:
+    try:
+        return tuple(int(v) for v in text.split(",") if v.strip())
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"expected comma-separated integers, got {text!r}"
+        ) from None
+
+
+def _float_pair(text: str) -> tuple[float, float]:
+    parts = [float(v) for v in text.split(",")]
+    if len(parts) == 1:
+        return parts[0], parts[0]
+    if len(parts) == 2:
+        return parts[0], parts[1]
+    raise argparse.ArgumentTypeError(f"expected SIGMA or SIGMA_POS,SIGMA_RATE, got {text!r}")
+
+
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from ndosmc_sim.sweep import (
+        SweepConfig,
+        Uniform,
+        default_distributions,
+        run_sweep,
+        summarize,
+        summary_markdown,
+        write_outputs,
+    )
+
+    dists = default_distributions()
+    for item in args.range or []:
+        name, sep, bounds = item.partition("=")
+        name = name.strip()
+        if not sep or name not in dists:
+            print(f"error: --range {item!r}: expected NAME=LO,HI with NAME in {list(dists)}")
+            return 2
+        lo, hi = (float(v) for v in bounds.split(","))
+        dists[name] = Uniform(lo, hi, relative=dists[name].relative)
+    pos, rate = args.noise_sigma if args.noise_sigma else (0.0, 0.0)
+    config = SweepConfig(
+        runs=args.runs,
+        seed=args.seed,
+        modes=args.compare_modes or (args.mode,),
+        preset=args.preset,
+        stop=args.stop,
+        step=args.step,
+        noise_sigma_pos=pos,
+        noise_sigma_rate=rate,
+        distributions=dists,
+        plant_fmu=str(args.plant) if args.plant else None,
+        controller_fmu=str(args.controller) if args.controller else None,
+        fail_run_ids=args.fail_run_ids or (),
+    )
+    result = run_sweep(
+        config,
+        scheduler=args.scheduler,
+        n_workers=args.workers,
+        progress=False if args.no_progress else None,
+    )
+    for f in write_outputs(result, args.out, plots=not args.no_plots):
+        print(f"wrote {f}")
+    print()
+    print(summary_markdown(summarize(result)).split("\n## ")[0])
+    return 0
+
+
+def _cmd_bench(args: argparse.Namespace) -> int:
+    from ndosmc_sim.bench import run_bench, write_report
+
+    report = run_bench(
+        stop=args.stop,
+        step=args.step,
+        repeat=args.repeat,
+        n_instances=args.instances,
+        variants=args.variants,
+        plant_fmu=args.plant,
+        controller_fmu=args.controller,
+        profile=not args.no_profile,
+        log=lambda msg: print(msg, file=sys.stderr),
+    )
+    files = write_report(report, args.out)
+    print(files[0].read_text(encoding="utf-8"))
+    for f in files:
+        print(f"wrote {f}")
+    return 0
+
+
+_SWEEP_HELP = """\
+Monte Carlo robustness sweep of the closed loop (fmpy master, Gauss-Seidel) on Dask.
+Each run draws, independently and uniformly: d1_amp..d4_amp ~ U[0.5, 1.5] x nominal
+(0.6, 0.5, 1.5, 0.8); dist_omega ~ U[0.2, 0.8] rad/s; dist_onset ~ U[4, 8] s;
+alpha1..alpha4 ~ U[0, 2] x nominal (1, 5, 3, 7 percent); phi0, theta0, psi0 ~ U[-0.1, 0.1] rad.
+Optional sensor noise: Gaussian N(0, sigma^2) added by the master to every measured value
+before it reaches the controller (sigma_pos on phi/theta/psi/z, sigma_rate on the rates),
+a per-run seed. Run i draws from numpy Generator(PCG64(SeedSequence(seed, spawn_key=(i, 0)))),
+so the same seed gives the same inputs and the same table. Writes OUT/runs.csv,
+OUT/summary.md, OUT/summary.json and OUT/*.png.
+"""
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``ndosmc``."""
     parser = argparse.ArgumentParser(
@@ -176,6 +276,83 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("fmu", nargs="*", type=Path, help="FMUs (default: both in dist/)")
     p.add_argument("--tool", choices=("fmpy", "fmutool", "all"), default="all")
     p.set_defaults(func=_cmd_validate)
+
+    p = sub.add_parser(
+        "sweep",
+        help="Monte Carlo robustness sweep on Dask",
+        description=_SWEEP_HELP,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("--runs", type=int, default=100, help="number of draws (default 100)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the draws (default 0)")
+    p.add_argument("--mode", type=int, choices=(0, 1, 2), default=2, help="controller mode")
+    p.add_argument(
+        "--compare-modes",
+        type=_int_list,
+        default=None,
+        metavar="M,M",
+        help="run every draw in each of these modes, e.g. 2,0 (overrides --mode)",
+    )
+    p.add_argument("--preset", choices=("default", "paper"), default="default")
+    p.add_argument("--step", type=float, default=1e-3, help="communication step [s]")
+    p.add_argument("--stop", type=float, default=20.0, help="stop time [s] (default 20)")
+    p.add_argument(
+        "--noise-sigma",
+        type=_float_pair,
+        default=None,
+        metavar="POS[,RATE]",
+        help="sensor noise sigma on angles/z [rad, m] and on the rates (default: no noise)",
+    )
+    p.add_argument(
+        "--range",
+        action="append",
+        metavar="NAME=LO,HI",
+        help="replace a distribution by U[LO, HI] (x nominal for d*_amp and alpha*)",
+    )
+    p.add_argument(
+        "--workers", type=int, default=None, help="LocalCluster workers (default: one per core)"
+    )
+    p.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="ADDRESS",
+        help="connect to this Dask scheduler instead of starting a LocalCluster",
+    )
+    p.add_argument("--out", type=Path, default=Path("out/sweep"), help="output directory")
+    p.add_argument("--no-plots", action="store_true", help="no PNG plots")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument(
+        "--fail-run-ids",
+        type=_int_list,
+        default=None,
+        metavar="I,J",
+        help="test hook: give these runs an invalid mass (m = -1) so that they fail",
+    )
+    _add_fmu_args(p)
+    p.set_defaults(func=_cmd_sweep)
+
+    p = sub.add_parser(
+        "bench",
+        help="benchmark the closed loop: fmpy master, libcosim, NumPy, PythonFMU",
+        description="Times the paper's scenario driven by (a) the project's fmpy master, "
+        "(b) libcosim, (c) plain Python/NumPy and (d) PythonFMUs under the fmpy master, side by "
+        "side in one run; profiles (a); measures memory per FMU instance and the serialized "
+        "FMU-state size. Writes OUT/closed_loop.md (a section for BENCHMARKS.md) and .json.",
+    )
+    p.add_argument("--out", type=Path, default=Path("out/bench"), help="output directory")
+    p.add_argument("--stop", type=float, default=20.0, help="simulated time [s] (default 20)")
+    p.add_argument("--step", type=float, default=1e-3, help="communication step [s]")
+    p.add_argument("--repeat", type=int, default=3, help="runs per variant (median reported)")
+    p.add_argument("--instances", type=int, default=1000, help="instances for the memory figure")
+    p.add_argument(
+        "--variants",
+        type=lambda text: tuple(v.strip() for v in text.split(",") if v.strip()),
+        default=("a", "a0", "b", "b_bare", "b2", "c", "d"),
+        help="comma-separated subset of a,a0,b,b_bare,b2,c,d (b2 needs the ecos extra)",
+    )
+    p.add_argument("--no-profile", action="store_true", help="skip the profile of (a)")
+    _add_fmu_args(p)
+    p.set_defaults(func=_cmd_bench)
     return parser
 
 

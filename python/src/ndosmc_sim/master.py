@@ -80,7 +80,6 @@ MeasurementTransform = Callable[[float, np.ndarray], np.ndarray]
 LogHandler = Callable[[str, int, str, str], None]
 
 _FMI2_WARNING = 1
-_STATUS_NAMES = ("OK", "Warning", "Discard", "Error", "Fatal", "Pending")
 
 
 def gaussian_noise(

@@ -1,0 +1,864 @@
+"""The plant and the NDOSMC controller in plain Python/NumPy: a port of the Rust FMUs.
+
+A stand-alone module (it imports only ``math`` and ``numpy``) so that it can be bundled as
+is into the PythonFMU packages of :mod:`ndosmc_sim.pyfmu`; :mod:`ndosmc_sim.bench` uses it
+as the "plain Python" baseline of the closed loop.
+
+It follows ``src/physics`` and ``src/control`` operation for operation (same formulas, same
+order of floating-point operations, ``math`` for the transcendental functions, which are the
+C library's as in Rust), so that it reproduces the FMUs' trajectory to round-off:
+
+- plant (docs/MODEL.md): RK4 with ``n = ceil(h / max_step)`` equal sub-steps per
+  communication step (``max_step`` 1e-4 s, so 10 sub-steps for an exact 1 ms step -- and 11
+  when the step size computed by the master is one ulp above 1 ms, as in the FMU), inputs
+  held, disturbance and time-varying airframe evaluated at the RK stage times, a sub-step
+  split at the disturbance onset;
+- controller: the nominal closed loop solved in closed form per channel (``s' = -k s - eta
+  sw(s)``, ``e' = -c e + s``, with exact sliding for ``sgn``), the unbiased sampled disturbance
+  observer, the gain-scheduled actual-system SMC (boundary layer with slope floor and the
+  sampled-loop gain cap, or ``sgn``), the three modes, and the sampling semantics of the FMU (a
+  sample is consumed when it differs bitwise from the last one; a one-step-old sample is
+  predicted forward with the measured acceleration residual, which only a Jacobi master needs).
+
+State vectors are NumPy arrays ``[phi, dphi, theta, dtheta, psi, dpsi, z, dz]``; per-channel
+quantities are NumPy arrays of length 4 (roll, pitch, yaw, altitude). Scalars that the
+equations need one by one (rates, angles) are taken out as Python floats once per evaluation.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+__all__ = [
+    "CONTROLLER_DEFAULTS",
+    "PLANT_DEFAULTS",
+    "ControlOutput",
+    "NdoSmcModel",
+    "PlantModel",
+    "paper_reference",
+    "simulate",
+]
+
+N_STATES = 8
+MIN_THRUST_PROJECTION = 1e-6
+MAX_SUBSTEPS = 10_000_000
+TIME_TOLERANCE = 1e-9
+DIVERGENCE_LIMIT = 1e12
+STATE_NAMES = ("phi", "dphi", "theta", "dtheta", "psi", "dpsi", "z", "dz")
+
+#: Start values of the Quadrotor FMU's parameters (modelDescription/Quadrotor.xml).
+PLANT_DEFAULTS: dict[str, Any] = {
+    "m": 0.18,
+    "g": 9.81,
+    "Jr": 6.5e-7,
+    "Ixx": 2.5e-4,
+    "Iyy": 2.32e-4,
+    "Izz": 3.73e-4,
+    "l": 0.225,
+    "omega_r": 0.0,
+    **{f"{n}0": 0.0 for n in STATE_NAMES},
+    "dist_enabled": True,
+    "dist_onset": 6.0,
+    "dist_omega": 0.4,
+    "dist_smooth_start": False,
+    "d1_amp": 0.6,
+    "d2_amp": 0.5,
+    "d3_amp": 1.5,
+    "d4_amp": 0.8,
+    **{f"D{i}_amp": 0.0 for i in range(1, 5)},
+    "inertia_enabled": True,
+    "alpha1": 1.0,
+    "alpha2": 5.0,
+    "alpha3": 3.0,
+    "alpha4": 7.0,
+    "inertia_omega": 1.0,
+    "max_step": 1e-4,
+}
+
+
+def _per_channel(name: str, values: tuple[float, float, float, float]) -> dict[str, float]:
+    return {f"{name}{i + 1}": v for i, v in enumerate(values)}
+
+
+#: Start values of the NdoSmcController FMU's parameters (the project's tuning).
+CONTROLLER_DEFAULTS: dict[str, Any] = {
+    "mode": 2,
+    "switching": 1,
+    "use_external_reference": False,
+    "predict_stale_samples": True,
+    **_per_channel("c", (50.0, 50.0, 50.0, 50.0)),
+    **_per_channel("k", (5.0, 5.0, 5.0, 5.0)),
+    **_per_channel("eta", (2.0, 1.0, 1.8, 2.0)),
+    **_per_channel("lambda", (600.0, 600.0, 600.0, 600.0)),
+    **_per_channel("h", (1000.0, 1000.0, 1000.0, 1000.0)),
+    **_per_channel("boundary", (0.05, 0.05, 0.05, 0.05)),
+    **_per_channel("nominal_boundary", (0.05, 0.05, 0.05, 0.05)),
+    **_per_channel("max_switching_slope", (200.0, 200.0, 200.0, 200.0)),
+    **_per_channel("rho", (0.01, 0.05, 0.03, 0.07)),
+    **_per_channel("observer_error_bound", (1e-3, 1e-3, 1e-3, 1e-3)),
+    **_per_channel("mismatched_bound", (0.6, 0.5, 1.5, 0.8)),
+    **_per_channel("matched_bound", (0.0, 0.0, 0.0, 0.0)),
+    **_per_channel("epsilon", (0.1, 0.1, 0.1, 0.1)),
+    "m": 0.18,
+    "g": 9.81,
+    "Jr": 6.5e-7,
+    "Ixx": 2.5e-4,
+    "Iyy": 2.32e-4,
+    "Izz": 3.73e-4,
+    "l": 0.225,
+    "omega_r": 0.0,
+    "sampled_gain_limit": 1.0,
+}
+
+
+def _merged(defaults: Mapping[str, Any], values: Mapping[str, Any] | None) -> dict[str, Any]:
+    out = dict(defaults)
+    for name, value in (values or {}).items():
+        if name not in out:
+            raise KeyError(f"unknown parameter {name!r}")
+        out[name] = value
+    return out
+
+
+def _channels(p: Mapping[str, Any], name: str) -> np.ndarray:
+    return np.array([float(p[f"{name}{i}"]) for i in range(1, 5)])
+
+
+def _substeps(h: float, max_step: float, limit: int) -> int:
+    """``ceil(h / max_step)`` with the guards of the Rust code (no tolerance, as there)."""
+    if not (max_step > 0.0 and math.isfinite(max_step) and math.isfinite(h) and h > 0.0):
+        return 1
+    n = math.ceil(h / max_step)
+    return limit if n >= limit else max(n, 1)
+
+
+# -- airframe ---------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Airframe:
+    """Table 1 parameters with the derived drift and input coefficients."""
+
+    m: float
+    g: float
+    jr: float
+    ixx: float
+    iyy: float
+    izz: float
+    l: float  # noqa: E741 (the paper's name)
+    omega_r: float
+
+    @classmethod
+    def from_params(cls, p: Mapping[str, Any]) -> Airframe:
+        """From FMU-style names ``m g Jr Ixx Iyy Izz l omega_r``."""
+        return cls(*(float(p[n]) for n in ("m", "g", "Jr", "Ixx", "Iyy", "Izz", "l", "omega_r")))
+
+    def drift_coefficients(self) -> tuple[float, float, float, float, float]:
+        """``a1..a5``."""
+        return (
+            (self.iyy - self.izz) / self.ixx,
+            self.jr / self.ixx,
+            (self.izz - self.ixx) / self.iyy,
+            self.jr / self.iyy,
+            (self.ixx - self.iyy) / self.izz,
+        )
+
+    def input_coefficients(self) -> tuple[float, float, float, float]:
+        """``b1..b4``."""
+        return (self.l / self.ixx, self.l / self.iyy, self.l / self.izz, 1.0 / self.m)
+
+    def is_physical(self) -> bool:
+        """Finite, positive mass, inertias and arm."""
+        values = (self.m, self.g, self.jr, self.ixx, self.iyy, self.izz, self.l, self.omega_r)
+        return (
+            all(math.isfinite(v) for v in values)
+            and min(self.m, self.ixx, self.iyy, self.izz, self.l) > 0.0
+        )
+
+    def coefficients(self) -> tuple[float, ...]:
+        """``(a1..a5, b1..b4, g, omega_r)`` for the hot loops."""
+        return (*self.drift_coefficients(), *self.input_coefficients(), self.g, self.omega_r)
+
+
+def _drift_gain(coef: tuple[float, ...], x: list[float]) -> tuple[np.ndarray, np.ndarray]:
+    """``F(x)`` and ``B(x)`` (unchecked) as length-4 arrays."""
+    a1, a2, a3, a4, a5, b1, b2, b3, b4, g, wr = coef
+    dphi, dtheta, dpsi = x[1], x[3], x[5]
+    drift = np.array(
+        [
+            a1 * dtheta * dpsi - a2 * dtheta * wr,
+            a3 * dphi * dpsi + a4 * dphi * wr,
+            a5 * dphi * dtheta,
+            -g,
+        ]
+    )
+    gain = np.array([b1, b2, b3, b4 * math.cos(x[0]) * math.cos(x[2])])
+    return drift, gain
+
+
+def _checked_gain(coef: tuple[float, ...], x: list[float]) -> None:
+    projection = math.cos(x[0]) * math.cos(x[2])
+    if not abs(projection) >= MIN_THRUST_PROJECTION:
+        raise ArithmeticError(f"thrust projection singular: cos(phi)*cos(theta) = {projection:e}")
+
+
+def _rk4(f: Any, t0: float, t1: float, x: np.ndarray) -> np.ndarray:
+    """One classical RK4 step of ``x' = f(t, x)`` from ``t0`` to ``t1``."""
+    h = t1 - t0
+    t_mid = t0 + 0.5 * h
+    k1 = f(t0, x)
+    k2 = f(t_mid, x + (0.5 * h) * k1)
+    k3 = f(t_mid, x + (0.5 * h) * k2)
+    k4 = f(t1, x + h * k3)
+    return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+
+
+# -- plant ------------------------------------------------------------------------------------
+class PlantModel:
+    """The Quadrotor FMU's plant: state, disturbance profile (eq. 37), inertia variation (eq. 38).
+
+    Parameters are the FMU's names (:data:`PLANT_DEFAULTS`).
+    """
+
+    def __init__(self, params: Mapping[str, Any] | None = None) -> None:
+        p = _merged(PLANT_DEFAULTS, params)
+        self.params = p
+        self.airframe = Airframe.from_params(p)
+        if not self.airframe.is_physical():
+            raise ValueError("mass, inertias and arm length must be finite and positive")
+        self.dist_enabled = bool(p["dist_enabled"])
+        self.onset = float(p["dist_onset"])
+        self.omega = float(p["dist_omega"])
+        self.smooth = bool(p["dist_smooth_start"])
+        self.amp = np.array([float(p[f"d{i}_amp"]) for i in range(1, 5)])
+        self.matched_amp = np.array([float(p[f"D{i}_amp"]) for i in range(1, 5)])
+        self.has_matched = bool(np.any(self.matched_amp != 0.0))
+        self.inertia_enabled = bool(p["inertia_enabled"])
+        self.alpha = tuple(float(p[f"alpha{i}"]) for i in range(1, 5))
+        self.inertia_omega = float(p["inertia_omega"])
+        self.max_step = float(p["max_step"])
+        self.state = np.array([float(p[f"{n}0"]) for n in STATE_NAMES])
+        self.time = 0.0
+        self.d_ext = np.zeros(4)
+        self._nominal_coef = self.airframe.coefficients()
+        self._coef_time = math.nan
+        self._coef_cache = self._nominal_coef
+
+    # time laws
+    def is_active(self, t: float) -> bool:
+        """Disturbance switched on at ``t``."""
+        return self.dist_enabled and t >= self.onset
+
+    def _envelope(self, t: float) -> float:
+        origin = self.onset if self.smooth else 0.0
+        return math.sin(self.omega * (t - origin))
+
+    def mismatched(self, t: float) -> np.ndarray:
+        """Applied mismatched disturbance ``d(t)`` (profile plus ``d_ext``)."""
+        if not self.is_active(t):
+            return np.zeros(4) + self.d_ext
+        return self.amp * self._envelope(t) + self.d_ext
+
+    def matched(self, t: float) -> np.ndarray:
+        """Matched disturbance ``D(t)``."""
+        if not self.is_active(t):
+            return np.zeros(4)
+        return self.matched_amp * self._envelope(t)
+
+    def _coefficients_at(self, t: float) -> tuple[float, ...]:
+        """Drift/input coefficients of the airframe at ``t`` (cached for the last ``t``: RK4
+        asks for the mid-point twice and for a sub-step's end again as the next start)."""
+        if not self.inertia_enabled:
+            return self._nominal_coef
+        if t == self._coef_time:
+            return self._coef_cache
+        a = self.airframe
+        wave = math.sin(self.inertia_omega * t)
+        al1, al2, al3, al4 = self.alpha
+        ixx = a.ixx * (1.0 + 0.01 * al1 * wave)
+        iyy = a.iyy * (1.0 + 0.01 * al2 * wave)
+        izz = a.izz * (1.0 + 0.01 * al3 * wave)
+        m = a.m * (1.0 + 0.01 * al4 * wave)
+        self._coef_time = t
+        self._coef_cache = (
+            (iyy - izz) / ixx,
+            a.jr / ixx,
+            (izz - ixx) / iyy,
+            a.jr / iyy,
+            (ixx - iyy) / izz,
+            a.l / ixx,
+            a.l / iyy,
+            a.l / izz,
+            1.0 / m,
+            a.g,
+            a.omega_r,
+        )
+        return self._coef_cache
+
+    def _one_sided_step(
+        self, x: np.ndarray, t0: float, t1: float, u: np.ndarray, active: bool
+    ) -> np.ndarray:
+        amp, matched_amp, d_ext = self.amp, self.matched_amp, self.d_ext
+        has_matched = self.has_matched
+        u1, u2, u3, u4 = u.tolist()
+
+        def rhs(t: float, state: np.ndarray) -> np.ndarray:
+            a1, a2, a3, a4, a5, b1, b2, b3, b4, g, wr = self._coefficients_at(t)
+            phi, dphi, theta, dtheta, _psi, dpsi, _z, dz = state.tolist()
+            if active:
+                env = self._envelope(t)
+                d1, d2, d3, d4 = (amp * env + d_ext).tolist()
+                m1, m2, m3, m4 = (matched_amp * env).tolist() if has_matched else (0.0,) * 4
+            else:
+                d1, d2, d3, d4 = d_ext.tolist()
+                m1 = m2 = m3 = m4 = 0.0
+            return np.array(
+                [
+                    dphi + d1,
+                    a1 * dtheta * dpsi - a2 * dtheta * wr + b1 * u1 + m1,
+                    dtheta + d2,
+                    a3 * dphi * dpsi + a4 * dphi * wr + b2 * u2 + m2,
+                    dpsi + d3,
+                    a5 * dphi * dtheta + b3 * u3 + m3,
+                    dz + d4,
+                    -g + b4 * math.cos(phi) * math.cos(theta) * u4 + m4,
+                ]
+            )
+
+        return _rk4(rhs, t0, t1, x)
+
+    def advance(self, t: float, h: float, u: np.ndarray) -> None:
+        """Advance the state from ``t`` over ``h`` with ``u`` held (``fmi2DoStep``).
+
+        Raises ``FloatingPointError`` (the FMU's ``fmi2Discard``) when the state diverges;
+        the state then stays at ``t``.
+        """
+        n = _substeps(h, self.max_step, MAX_SUBSTEPS)
+        x = self.state
+        t_start = t
+        onset, enabled = self.onset, self.dist_enabled
+        for j in range(1, n + 1):
+            t_end = t + h if j == n else t + h * (j / n)
+            if enabled and t_start < onset < t_end:
+                x = self._one_sided_step(x, t_start, onset, u, self.is_active(t_start))
+                x = self._one_sided_step(x, onset, t_end, u, self.is_active(onset))
+            else:
+                x = self._one_sided_step(x, t_start, t_end, u, self.is_active(t_start))
+            t_start = t_end
+        bad = np.flatnonzero(~np.isfinite(x) | (np.abs(x) > DIVERGENCE_LIMIT))
+        if bad.size:
+            k = int(bad[0])
+            raise FloatingPointError(
+                f"the state diverged: {STATE_NAMES[k]} would be {x[k]} at t = {t + h} s"
+            )
+        self.state = x
+        self.time = t + h
+
+
+# -- controller -------------------------------------------------------------------------------
+def paper_reference(t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The paper's reference ``(value, rate, accel)`` at ``t`` (src/control/reference.rs)."""
+    sin_t, cos_t = math.sin(t), math.cos(t)
+    sin_slow, cos_slow = math.sin(0.15 * t), math.cos(0.15 * t)
+    return (
+        np.array([0.1 * cos_t, sin_slow, 0.2 * sin_t, 2.0]),
+        np.array([-0.1 * sin_t, 0.15 * cos_slow, 0.2 * cos_t, 0.0]),
+        np.array([-0.1 * cos_t, -0.0225 * sin_slow, -0.2 * sin_t, 0.0]),
+    )
+
+
+def _switch(boundary_layer: bool, sigma: np.ndarray, width: np.ndarray) -> np.ndarray:
+    """``sat(sigma/width)`` where the law is the boundary layer and ``width > 0``, else ``sgn``."""
+    if not boundary_layer:
+        return np.sign(sigma)
+    if width.all():  # the usual case: every width > 0 (validated >= 0)
+        return np.minimum(np.maximum(sigma / width, -1.0), 1.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        sat = np.minimum(np.maximum(sigma / width, -1.0), 1.0)
+    return np.where(width > 0.0, sat, np.sign(sigma))
+
+
+@dataclass
+class ObserverPoint:
+    """A consumed sample and the estimate after it."""
+
+    time: float
+    sample: np.ndarray
+    estimate: np.ndarray
+
+
+@dataclass
+class ControlOutput:
+    """What the controller outputs at one instant (the FMU's outputs)."""
+
+    u: np.ndarray
+    d_hat: np.ndarray
+    reference: np.ndarray
+    nominal: np.ndarray
+    s: np.ndarray
+    delta: np.ndarray
+    gain: np.ndarray
+    sample_age: float = 0.0
+
+
+@dataclass
+class _Config:
+    mode: int
+    boundary_layer: bool
+    predict: bool
+    c: np.ndarray
+    k: np.ndarray
+    eta: np.ndarray
+    lam: np.ndarray
+    h: np.ndarray
+    boundary: np.ndarray
+    nominal_boundary: np.ndarray
+    max_slope: np.ndarray
+    rho: np.ndarray
+    observer_error: np.ndarray
+    mismatched: np.ndarray
+    matched: np.ndarray
+    epsilon: np.ndarray
+    airframe: Airframe
+    sampled_gain_limit: float
+    coef: tuple[float, ...] = field(default=())
+
+
+class NdoSmcModel:
+    """The NdoSmcController FMU's controller (src/control/ndosmc.rs) with its sampling semantics.
+
+    Use: :meth:`initialize`, then per communication step :meth:`set_measurement`,
+    :meth:`output` at the step's start time, :meth:`advance` over the step.
+    """
+
+    def __init__(self, params: Mapping[str, Any] | None = None) -> None:
+        p = _merged(CONTROLLER_DEFAULTS, params)
+        if p["use_external_reference"]:
+            raise NotImplementedError("the port tracks the paper's reference only")
+        mode, switching = int(p["mode"]), int(p["switching"])
+        if mode not in (0, 1, 2) or switching not in (0, 1):
+            raise ValueError(f"mode {mode} / switching {switching} out of range")
+        cfg = _Config(
+            mode=mode,
+            boundary_layer=switching == 1,
+            predict=bool(p["predict_stale_samples"]),
+            c=_channels(p, "c"),
+            k=_channels(p, "k"),
+            eta=_channels(p, "eta"),
+            lam=_channels(p, "lambda"),
+            h=_channels(p, "h"),
+            boundary=_channels(p, "boundary"),
+            nominal_boundary=_channels(p, "nominal_boundary"),
+            max_slope=_channels(p, "max_switching_slope"),
+            rho=_channels(p, "rho"),
+            observer_error=_channels(p, "observer_error_bound"),
+            mismatched=_channels(p, "mismatched_bound"),
+            matched=_channels(p, "matched_bound"),
+            epsilon=_channels(p, "epsilon"),
+            airframe=Airframe.from_params(p),
+            sampled_gain_limit=float(p["sampled_gain_limit"]),
+        )
+        cfg.coef = cfg.airframe.coefficients()
+        self._validate(cfg)
+        self.cfg = cfg
+        self._schedule(cfg)
+        if mode == 2:
+            self._disturbance_term = (cfg.c + cfg.h) * cfg.observer_error
+        else:
+            self._disturbance_term = cfg.c * cfg.mismatched
+        # K/inf = 0 leaves the width at `boundary` (>= 0) where the slope floor is disabled.
+        self._safe_slope = np.where(cfg.max_slope > 0.0, cfg.max_slope, np.inf)
+        # the nominal model's channels that slide exactly (sgn law only)
+        self._uses_sign = [
+            not (cfg.boundary_layer and w > 0.0) for w in cfg.nominal_boundary.tolist()
+        ]
+        self.on_surface = [False] * 4
+        self.accel_residual = np.zeros(4)
+        self.time = 0.0
+        self.advanced = False
+        self.nominal = np.zeros(N_STATES)
+        self.measurement = np.zeros(N_STATES)
+        self.anchor: ObserverPoint | None = None
+        self.latest = ObserverPoint(0.0, np.zeros(N_STATES), np.zeros(4))
+        self.held_u = np.zeros(4)
+        self.last_step = 0.0
+        self.output_this_step: np.ndarray | None = None
+
+    @staticmethod
+    def _validate(cfg: _Config) -> None:
+        for name in ("c", "k"):
+            v = getattr(cfg, name)
+            if not np.all(np.isfinite(v) & (v > 0.0)):
+                raise ValueError(f"invalid controller parameter: {name} (finite, > 0)")
+        for name in ("eta", "lam", "h", "boundary", "nominal_boundary", "max_slope"):
+            v = getattr(cfg, name)
+            if not np.all(np.isfinite(v) & (v >= 0.0)):
+                raise ValueError(f"invalid controller parameter: {name}")
+        if not (math.isfinite(cfg.sampled_gain_limit) and cfg.sampled_gain_limit >= 0.0):
+            raise ValueError("invalid controller parameter: sampled_gain_limit (finite, >= 0)")
+        if not cfg.airframe.is_physical():
+            raise ValueError("invalid controller parameter: nominal airframe")
+        if not np.all((cfg.rho >= 0.0) & (cfg.rho < 1.0)):
+            raise ValueError("invalid controller parameter: parameter_relative (each in [0, 1))")
+        other = np.concatenate([cfg.observer_error, cfg.mismatched, cfg.matched, cfg.epsilon])
+        if not np.all(np.isfinite(other) & (other >= 0.0)):
+            raise ValueError("invalid controller parameter: uncertainty bounds (finite, >= 0)")
+
+    def _schedule(self, cfg: _Config) -> None:
+        """Worst cases of the coefficients over the 16 corners of the parameter box."""
+        nominal = cfg.airframe
+        a_n, b_n = nominal.drift_coefficients(), nominal.input_coefficients()
+        da = [0.0] * 5
+        beta = [0.0] * 4
+        rel = cfg.rho.tolist()
+        for corner in range(16):
+
+            def scale(bit: int, r: float, corner: int = corner) -> float:
+                return 1.0 - r if corner & (1 << bit) == 0 else 1.0 + r
+
+            a = Airframe(
+                m=nominal.m * scale(3, rel[3]),
+                g=nominal.g,
+                jr=nominal.jr,
+                ixx=nominal.ixx * scale(0, rel[0]),
+                iyy=nominal.iyy * scale(1, rel[1]),
+                izz=nominal.izz * scale(2, rel[2]),
+                l=nominal.l,
+                omega_r=nominal.omega_r,
+            )
+            for j, (now, nom) in enumerate(zip(a.drift_coefficients(), a_n, strict=True)):
+                da[j] = max(da[j], abs(now - nom))
+            for j, (now, nom) in enumerate(zip(a.input_coefficients(), b_n, strict=True)):
+                beta[j] = max(beta[j], abs(now / nom - 1.0))
+        if max(beta) >= 1.0:
+            raise ValueError("parameter_relative: input gain may change sign")
+        self._da = tuple(da)
+        self._beta = np.array(beta)
+        self._one_minus_beta = 1.0 - self._beta
+
+    # -- public ----------------------------------------------------------------------------
+    def initialize(self, t0: float, measured: np.ndarray) -> None:
+        """Start at ``t0`` from ``measured``: nominal model at the measured state, ``d_hat = 0``."""
+        self.time = float(t0)
+        self.advanced = False
+        self.measurement = np.array(measured, dtype=float)
+        self._restart_from(self.measurement)
+
+    def set_measurement(self, measured: np.ndarray) -> None:
+        """Store the latest measured plant state (consumed lazily)."""
+        self.measurement = measured
+
+    def output(self, t: float) -> ControlOutput:
+        """The output at the controller's current time ``t`` from the latest sample."""
+        self._check_time(t)
+        self._consume()
+        out = self._compute()
+        self.output_this_step = out.u
+        return out
+
+    def advance(self, t: float, h: float) -> None:
+        """Advance from ``t`` over ``h``: integrate the nominal closed loop to ``t + h``."""
+        self._check_time(t)
+        if not (math.isfinite(h) and h > 0.0):
+            raise ValueError(f"invalid step size {h}")
+        self._consume()
+        applied = self.output_this_step if self.output_this_step is not None else None
+        if applied is None:
+            applied = self._compute().u
+        self._advance_nominal(self.time, h)
+        self.held_u = applied
+        self.last_step = h
+        self.output_this_step = None
+        self.time += h
+        self.advanced = True
+
+    # -- internals -------------------------------------------------------------------------
+    def _check_time(self, t: float) -> None:
+        if math.isfinite(t) and abs(t - self.time) <= TIME_TOLERANCE * (1.0 + abs(self.time)):
+            self.time = t
+        else:
+            raise ValueError(f"time mismatch: controller is at t = {self.time}, asked for t = {t}")
+
+    def _restart_from(self, measured: np.ndarray) -> None:
+        self.nominal = measured.copy()
+        self.on_surface = [False] * 4
+        self.accel_residual = np.zeros(4)
+        self.anchor = None
+        self.latest = ObserverPoint(self.time, measured.copy(), np.zeros(4))
+        self.held_u = np.array([0.0, 0.0, 0.0, self.cfg.airframe.m * self.cfg.airframe.g])
+        self.last_step = 0.0
+        self.output_this_step = None
+
+    def _consume(self) -> None:
+        m = self.measurement
+        if m.tobytes() == self.latest.sample.tobytes():
+            return  # bitwise the same sample: not a new one
+        if not np.all(np.isfinite(m)):
+            raise ValueError("non-finite value in measurement")
+        measured = m.copy()
+        if not self.advanced:
+            self._restart_from(measured)
+            return
+        if self.time > self.latest.time:
+            self.anchor = self.latest
+            self.latest = self._update(self.latest, self.time, measured)
+        elif self.anchor is not None and self.time > self.anchor.time:
+            self.latest = self._update(self.anchor, self.time, measured)
+        else:
+            self.latest = ObserverPoint(self.time, measured, self.latest.estimate)
+        self.accel_residual = self._measured_accel_residual()
+
+    def _measured_accel_residual(self) -> np.ndarray:
+        """Measured mean rate acceleration over the last interval minus the nominal one."""
+        anchor, latest = self.anchor, self.latest
+        if anchor is None:
+            return np.zeros(4)
+        interval = latest.time - anchor.time
+        if math.isnan(interval) or interval <= 0.0:
+            return np.zeros(4)
+        mid = (anchor.sample + latest.sample) * 0.5
+        drift, gain = _drift_gain(self.cfg.coef, mid.tolist())
+        before, after = anchor.sample, latest.sample
+        with np.errstate(all="ignore"):
+            residual = (after[1::2] - before[1::2]) / interval - (drift + gain * self.held_u)
+        return np.where(np.isfinite(residual), residual, 0.0)
+
+    def _update(self, start: ObserverPoint, time: float, sample: np.ndarray) -> ObserverPoint:
+        interval = time - start.time
+        before, after = start.sample, sample
+        measured = (after[0::2] - before[0::2]) / interval - 0.5 * (before[1::2] + after[1::2])
+        blend = np.array([-math.expm1(-g * interval) for g in self.cfg.h.tolist()])
+        estimate = start.estimate + blend * (measured - start.estimate)
+        return ObserverPoint(time, sample, estimate)
+
+    def _tracking(
+        self, x: np.ndarray, ref: tuple[np.ndarray, np.ndarray, np.ndarray]
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Eq. 13 on the nominal airframe at the nominal state ``x``: ``(u, s, F(x), B(x))``;
+        ``s = 0`` on the channels that slide exactly."""
+        cfg = self.cfg
+        xs = x.tolist()
+        _checked_gain(cfg.coef, xs)
+        drift, gain = _drift_gain(cfg.coef, xs)
+        e = x[0::2] - ref[0]
+        e_rate = x[1::2] - ref[1]
+        s = cfg.c * e + e_rate
+        if any(self.on_surface):
+            sliding = [a and b for a, b in zip(self.on_surface, self._uses_sign, strict=True)]
+            s = np.where(sliding, 0.0, s)
+        accel = (
+            -cfg.c * e_rate
+            - drift
+            + ref[2]
+            - cfg.k * s
+            - cfg.eta * _switch(cfg.boundary_layer, s, cfg.nominal_boundary)
+        )
+        return accel / gain, s, drift, gain
+
+    def _advance_nominal(self, t: float, h: float) -> None:
+        """The nominal closed loop over ``[t, t + h]`` in closed form, channel by channel."""
+        cfg = self.cfg
+        v0, r0, _ = paper_reference(t)
+        v1, r1, _ = paper_reference(t + h)
+        x = self.nominal.tolist()
+        start_value, start_rate = v0.tolist(), r0.tolist()
+        end_value, end_rate = v1.tolist(), r1.tolist()
+        c_, k_, eta_ = cfg.c.tolist(), cfg.k.tolist(), cfg.eta.tolist()
+        widths = cfg.nominal_boundary.tolist()
+        nxt = list(x)
+        on_surface = [False] * 4
+        for i in range(4):
+            p, r = 2 * i, 2 * i + 1
+            c = c_[i]
+            e = x[p] - start_value[i]
+            sign_law = self._uses_sign[i]
+            s = 0.0 if (self.on_surface[i] and sign_law) else c * e + x[r] - start_rate[i]
+            width = None if sign_law else widths[i]
+            e, s, on_surface[i] = _solve_channel(e, s, h, c, k_[i], eta_[i], width)
+            nxt[p] = end_value[i] + e
+            nxt[r] = end_rate[i] + s - c * e
+        out = np.array(nxt)
+        if not np.all(np.isfinite(out)):
+            raise ValueError("non-finite value in nominal model state")
+        self.nominal = out
+        self.on_surface = on_surface
+
+    def _state_now(self, d_hat: np.ndarray) -> tuple[np.ndarray, float]:
+        latest = self.latest
+        age = max(self.time - latest.time, 0.0)
+        one_step_old = age > 0.0 and age <= self.last_step * (1.0 + 1e-9)
+        if not (self.cfg.predict and one_step_old):
+            return latest.sample, age
+        horizon = age
+        sample = latest.sample
+        drift, gain = _drift_gain(self.cfg.coef, sample.tolist())
+        accel = drift + gain * self.held_u + self.accel_residual
+        x = sample.copy()
+        x[0::2] += horizon * (sample[1::2] + d_hat) + 0.5 * horizon * horizon * accel
+        x[1::2] += horizon * accel
+        return x, age
+
+    def _reaching(self, k: np.ndarray, delta: np.ndarray, gain_cap: float) -> np.ndarray:
+        """``lambda*delta + K*sw(delta)`` with the slope floor and the sampled-loop gain cap."""
+        cfg = self.cfg
+        width = np.maximum(cfg.boundary, k / self._safe_slope)
+        lam = cfg.lam
+        if cfg.boundary_layer and width.all():  # the usual case: every channel in a layer
+            linear = lam + k / width
+            if gain_cap > 0.0 and np.any(linear > gain_cap):
+                scale = np.where(linear > gain_cap, gain_cap / linear, 1.0)
+            else:
+                scale = np.ones(4)
+            switching = k * np.minimum(np.maximum(scale * delta / width, -1.0), 1.0)
+            return scale * lam * delta + switching
+        in_layer = (width > 0.0) & cfg.boundary_layer
+        with np.errstate(divide="ignore", invalid="ignore"):
+            slope = np.where(in_layer, k / width, 0.0)
+            linear = lam + slope
+            scale = np.where((gain_cap > 0.0) & (linear > gain_cap), gain_cap / linear, 1.0)
+            sat = np.minimum(np.maximum(scale * delta / width, -1.0), 1.0)
+        switching = np.where(in_layer, k * sat, k * np.sign(delta))
+        return scale * lam * delta + switching
+
+    def _compute(self) -> ControlOutput:
+        cfg = self.cfg
+        ref = paper_reference(self.time)
+        u_n, s, drift_n, gain_n = self._tracking(self.nominal, ref)
+        d_hat = self.latest.estimate if cfg.mode == 2 else np.zeros(4)
+        x, age = self._state_now(d_hat)
+        xs = x.tolist()
+        _checked_gain(cfg.coef, xs)
+        drift, gain = _drift_gain(cfg.coef, xs)
+        if cfg.mode == 0:  # traditional SMC: the target is the reference itself
+            position, rate, accel = ref
+        else:
+            xn = self.nominal
+            position, rate, accel = xn[0::2], xn[1::2], gain_n * u_n + drift_n
+        rate_error = x[1::2] + d_hat - rate
+        delta = cfg.c * (x[0::2] - position) + rate_error
+        equivalent = accel - drift - cfg.c * rate_error
+        # gain schedule K(x)
+        da1, da2, da3, da4, da5 = self._da
+        dphi, dtheta, dpsi = abs(xs[1]), abs(xs[3]), abs(xs[5])
+        w = abs(cfg.airframe.omega_r)
+        drift_bound = np.array(
+            [
+                da1 * dtheta * dpsi + da2 * dtheta * w,
+                da3 * dphi * dpsi + da4 * dphi * w,
+                da5 * dphi * dtheta,
+                0.0,
+            ]
+        )
+        uncovered = (
+            self._disturbance_term + drift_bound + self._beta * np.abs(equivalent) + cfg.matched
+        )
+        k = uncovered / self._one_minus_beta + cfg.epsilon
+        gain_cap = cfg.sampled_gain_limit / self.last_step if self.last_step > 0.0 else 0.0
+        reaching = self._reaching(k, delta, gain_cap)
+        u = (equivalent - reaching) / gain
+        if not (np.all(np.isfinite(u)) and np.all(np.isfinite(delta)) and np.all(np.isfinite(k))):
+            raise ValueError("non-finite value in control output")
+        return ControlOutput(u, d_hat, ref[0], self.nominal, s, delta, k, age)
+
+
+def _error_after(e0: float, amplitude: float, a: float, offset: float, c: float, t: float) -> float:
+    """``e(t)`` of ``e' = -c e + amplitude exp(-a t) + offset`` from ``e0`` (no cancellation)."""
+    decay = math.exp(-c * t)
+    x = (c - a) * t
+    if abs(x) <= 1.0:
+        phi1 = 1.0 if x == 0.0 else math.expm1(x) / x
+        convolution = t * decay * phi1
+    else:
+        convolution = (math.exp(-a * t) - decay) / (c - a)
+    return e0 * decay + amplitude * convolution + offset * (-math.expm1(-c * t) / c)
+
+
+def _solve_channel(
+    e0: float, s0: float, dt: float, c: float, k: float, eta: float, width: float | None
+) -> tuple[float, float, bool]:
+    """One nominal channel over ``dt``: ``(e, s, on_surface)`` (src/control/nominal.rs)."""
+    e, s, remaining = e0, s0, dt
+    if math.isnan(dt) or dt <= 0.0:
+        return e, s, width is None and s == 0.0
+    q = eta / k
+    level = 0.0 if width is None else width
+    for _ in range(2):  # a reaching phase, then the layer or the surface
+        if abs(s) <= level:
+            a = k if width is None else k + eta / width
+            e = _error_after(e, s, a, 0.0, c, remaining)
+            s *= math.exp(-a * remaining)
+            return e, s, width is None and s == 0.0
+        sigma = 1.0 if s > 0.0 else -1.0
+        denominator = level + q
+        ratio = (abs(s) - level) / denominator if denominator != 0.0 else math.inf
+        to_level = math.log1p(ratio) / k
+        span = remaining if math.isnan(to_level) else min(to_level, remaining)
+        e = _error_after(e, s + sigma * q, k, -sigma * q, c, span)
+        if to_level >= remaining:
+            s = (s + sigma * q) * math.exp(-k * span) - sigma * q
+            return e, s, False
+        s = sigma * level
+        remaining -= span
+    return e, s, width is None and s == 0.0
+
+
+# -- closed loop ------------------------------------------------------------------------------
+#: Columns written by :func:`simulate`: plant ``x`` and ``d``, controller ``U``, ``d_hat``, refs.
+SIM_COLUMNS: tuple[str, ...] = (
+    *STATE_NAMES,
+    "d1",
+    "d2",
+    "d3",
+    "d4",
+    "U1",
+    "U2",
+    "U3",
+    "U4",
+    "d_hat1",
+    "d_hat2",
+    "d_hat3",
+    "d_hat4",
+    "phi_ref",
+    "theta_ref",
+    "psi_ref",
+    "z_ref",
+)
+
+
+def simulate(
+    times: list[float],
+    steps: list[float],
+    plant_params: Mapping[str, Any] | None = None,
+    controller_params: Mapping[str, Any] | None = None,
+) -> np.ndarray:
+    """The closed loop in Gauss-Seidel order on the communication grid ``times``/``steps``.
+
+    Same sampling as :class:`ndosmc_sim.master.ClosedLoopMaster` (initial exchange, then per
+    step: measurement into the controller, ``U(t_k)`` out, both advanced). Returns an array
+    ``(len(times), len(SIM_COLUMNS))``, row ``k`` at ``t_k``.
+    """
+    plant = PlantModel(plant_params)
+    ctrl = NdoSmcModel(controller_params)
+    t0 = times[0]
+    plant.time = t0
+    ctrl.initialize(t0, np.zeros(N_STATES))  # the FMU's inputs start at 0
+    out = np.empty((len(times), len(SIM_COLUMNS)))
+    n = len(steps)
+    for k in range(n + 1):
+        t = times[k]
+        x = plant.state
+        ctrl.set_measurement(x)
+        o = ctrl.output(t)
+        row = out[k]
+        row[0:8] = x
+        row[8:12] = plant.mismatched(plant.time)
+        row[12:16] = o.u
+        row[16:20] = o.d_hat
+        row[20:24] = o.reference
+        if k < n:
+            plant.advance(t, steps[k], o.u)
+            ctrl.advance(t, steps[k])
+    return out
