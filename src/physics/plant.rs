@@ -7,6 +7,9 @@ use super::quadrotor::{Airframe, N_STATES, State, as_array, derivative_of, from_
 /// guards against an absurdly small `max_step` turning a step into an endless loop.
 pub const MAX_SUBSTEPS: usize = 10_000_000;
 
+/// Relative excess of a step over a multiple of `max_step` that counts as rounding.
+pub const SUBSTEP_TOLERANCE: f64 = 1e-9;
+
 /// The quadrotor with its disturbance profile and its time-varying inertia.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Plant {
@@ -41,7 +44,11 @@ impl Plant {
         if !(self.max_step > 0.0 && self.max_step.is_finite() && h.is_finite() && h > 0.0) {
             return 1;
         }
-        let n = (h / self.max_step).ceil();
+        // A step that exceeds a multiple of `max_step` only by rounding (a master's
+        // `t_{k+1} - t_k` is 1e-3 give or take an ulp) takes that multiple: otherwise the
+        // sub-step count, and with it the cost and the trajectory's last bits, would
+        // wobble from step to step.
+        let n = (h / self.max_step * (1.0 - SUBSTEP_TOLERANCE)).ceil();
         if n >= MAX_SUBSTEPS as f64 {
             MAX_SUBSTEPS
         } else if n >= 1.0 {
@@ -278,6 +285,17 @@ mod tests {
         };
         assert_eq!(plant.substeps(1e-3), 1);
         assert_eq!(plant.substeps(1.5e-3), 2);
+        // A master's step t_{k+1} - t_k is 1 ms up to rounding: no extra sub-step for that.
+        let k = 4711.0_f64;
+        let rounded = (k + 1.0) * 1e-3 - k * 1e-3;
+        assert_ne!(rounded, 1e-3);
+        assert_eq!(plant.substeps(rounded), 1);
+        let fine = Plant {
+            max_step: 1e-4,
+            ..plant
+        };
+        assert_eq!(fine.substeps(rounded), 10);
+        assert_eq!(plant.substeps(1e-3 * (1.0 + 1e-6)), 2);
         assert_eq!(plant.substeps(1e-9), 1);
         assert_eq!(
             Plant {

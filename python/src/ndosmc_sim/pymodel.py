@@ -8,7 +8,7 @@ It follows ``src/physics`` and ``src/control`` operation for operation (same for
 order of floating-point operations, ``math`` for the transcendental functions, which are the
 C library's as in Rust), so that it reproduces the FMUs' trajectory to round-off:
 
-- plant (docs/MODEL.md): RK4 with ``n = ceil(h / max_step)`` equal sub-steps per
+- plant (docs/MODEL.md): RK4 with ``n = ceil(h / max_step * (1 - 1e-9))`` equal sub-steps per
   communication step (``max_step`` 1e-4 s, so 10 sub-steps for an exact 1 ms step -- and 11
   when the step size computed by the master is one ulp above 1 ms, as in the FMU), inputs
   held, disturbance and time-varying airframe evaluated at the RK stage times, a sub-step
@@ -47,6 +47,7 @@ __all__ = [
 N_STATES = 8
 MIN_THRUST_PROJECTION = 1e-6
 MAX_SUBSTEPS = 10_000_000
+SUBSTEP_TOLERANCE = 1e-9
 TIME_TOLERANCE = 1e-9
 DIVERGENCE_LIMIT = 1e12
 STATE_NAMES = ("phi", "dphi", "theta", "dtheta", "psi", "dpsi", "z", "dz")
@@ -130,10 +131,11 @@ def _channels(p: Mapping[str, Any], name: str) -> np.ndarray:
 
 
 def _substeps(h: float, max_step: float, limit: int) -> int:
-    """``ceil(h / max_step)`` with the guards of the Rust code (no tolerance, as there)."""
+    """``ceil(h / max_step * (1 - 1e-9))`` with the guards of the Rust code (a step that exceeds a
+    multiple of ``max_step`` only by rounding takes that multiple, as there)."""
     if not (max_step > 0.0 and math.isfinite(max_step) and math.isfinite(h) and h > 0.0):
         return 1
-    n = math.ceil(h / max_step)
+    n = math.ceil(h / max_step * (1.0 - SUBSTEP_TOLERANCE))
     return limit if n >= limit else max(n, 1)
 
 
