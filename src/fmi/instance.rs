@@ -536,7 +536,8 @@ impl<M: Model> Instance<M> {
     }
 
     /// `fmi2DoStep`: the communication point must be the FMU's time and the step positive.
-    /// A step the model discards leaves the instance exactly as it was before the call.
+    /// A step the model refuses leaves the instance as it was before the call: models are
+    /// transactional (see [`Model::do_step`]), so no copy is taken on this hot path.
     pub fn do_step(&mut self, communication_point: f64, step: f64) -> Status {
         const F: &str = "fmi2DoStep";
         if let Err(status) = self.require(F, &[Phase::StepComplete]) {
@@ -563,7 +564,6 @@ impl<M: Model> Instance<M> {
                 return self.fail(F, &message);
             }
         }
-        let before = self.model.clone();
         match self.model.do_step(communication_point, step) {
             Ok(()) => {
                 self.time = end;
@@ -571,7 +571,6 @@ impl<M: Model> Instance<M> {
                 Status::Ok
             }
             Err(StepError::Discard(message)) => {
-                self.model = before;
                 self.phase = Phase::StepFailed;
                 self.wants_termination = true;
                 self.logger.log(
@@ -580,10 +579,7 @@ impl<M: Model> Instance<M> {
                 );
                 Status::Discard
             }
-            Err(StepError::Error(message)) => {
-                self.model = before;
-                self.fail(F, &message)
-            }
+            Err(StepError::Error(message)) => self.fail(F, &message),
         }
     }
 

@@ -11,8 +11,8 @@ use super::spec::ModelInfo;
 #[derive(Clone, Debug, PartialEq)]
 pub enum StepError {
     /// The step cannot be taken as asked, but the instance is intact (FMI `fmi2Discard`):
-    /// for example the state diverged to non-finite values. The layer restores the model as
-    /// it was before the step.
+    /// for example the state diverged to non-finite values. The model is left as it was
+    /// before the step.
     Discard(String),
     /// The model cannot continue (FMI `fmi2Error`).
     Error(String),
@@ -60,6 +60,10 @@ pub trait Model: Clone + Send + 'static {
     }
 
     /// Advance the model from `time` over `step` (> 0, finite).
+    ///
+    /// Transactional: on `Err` the model's state must be as it was before the call (inputs
+    /// already taken in may count as consumed). The layer relies on it instead of copying the
+    /// model before every step; each model's tests check it for a discarded step.
     fn do_step(&mut self, time: f64, step: f64) -> Result<(), StepError>;
 
     /// Append the complete internal state to `out`, for FMU state serialization.

@@ -113,7 +113,9 @@ impl ControllerFmu {
             .as_mut()
             .ok_or_else(|| "the controller is not initialized".to_string())?;
         controller.set_measurement(&self.measured);
-        controller.set_external_reference(&self.external_reference);
+        if self.config.use_external_reference {
+            controller.set_external_reference(&self.external_reference);
+        }
         Ok(controller)
     }
 

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Rust benchmarks of the FMI boundary: Criterion wall times of one 1 ms step of each FMU
+# (direct in Rust and through the C ABI of the built library), and, because wall times of
+# separately linked binaries vary by +-10 % on this machine, the instruction counts of the
+# same calls under callgrind, which are repeatable. Writes out/bench/rust.md.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+out="$root/out/bench"
+mkdir -p "$out"
+command -v valgrind >/dev/null || { echo "bench-rust: valgrind is needed" >&2; exit 1; }
+
+cargo bench --workspace --bench fmi_step 2>&1 | tee "$out/criterion.txt" | grep -E "^(quadrotor|controller)|time:"
+
+bench_binary() { # the fmi_step bench executable of crate $1
+    cargo bench -p "$1" --bench fmi_step --no-run --message-format=json 2>/dev/null |
+        python3 -c 'import json,sys
+for line in sys.stdin:
+    m = json.loads(line)
+    if m.get("reason") == "compiler-artifact" and m["target"]["name"] == "fmi_step" and m.get("executable"):
+        print(m["executable"])'
+}
+
+inclusive() { # inclusive instruction count of function $2 in callgrind file $1
+    callgrind_annotate --inclusive=yes "$1" 2>/dev/null | grep -F "$2" | head -1 |
+        awk '{gsub(",", "", $1); print $1}'
+}
+
+plant_bin=$(bench_binary quadrotor-fmu)
+ctrl_bin=$(bench_binary ndosmc-controller-fmu)
+(cd fmus/quadrotor && valgrind --tool=callgrind --callgrind-out-file="$out/plant.callgrind" \
+    "$plant_bin" --bench --profile-time 1 "C ABI" >/dev/null 2>&1)
+(cd fmus/ndosmc-controller && valgrind --tool=callgrind --callgrind-out-file="$out/controller.callgrind" \
+    "$ctrl_bin" --bench --profile-time 1 "C ABI" >/dev/null 2>&1)
+
+p_total=$(inclusive "$out/plant.callgrind" "???:fmi2DoStep ")
+p_model=$(inclusive "$out/plant.callgrind" "Plant::advance")
+c_set=$(inclusive "$out/controller.callgrind" "???:fmi2SetReal ")
+c_get=$(inclusive "$out/controller.callgrind" "???:fmi2GetReal ")
+c_step=$(inclusive "$out/controller.callgrind" "???:fmi2DoStep ")
+c_out=$(inclusive "$out/controller.callgrind" "NdoSmc::compute_output")
+c_adv=$(inclusive "$out/controller.callgrind" "NdoSmc::advance")
+c_obs=$(inclusive "$out/controller.callgrind" "NdoSmc::consume_measurement")
+python3 - "$p_total" "$p_model" "$c_set" "$c_get" "$c_step" "$c_out" "$c_adv" "$c_obs" > "$out/rust.md" <<'PY'
+import sys
+p_total, p_model, c_set, c_get, c_step, c_out, c_adv, c_obs = map(int, sys.argv[1:])
+c_total = c_set + c_get + c_step
+c_model = c_out + c_adv + c_obs
+print("| FMU | instructions in the fmi2 calls | of which the model's own work | FMI layer adds |")
+print("| --- | --- | --- | --- |")
+print(f"| Quadrotor (fmi2DoStep) | {p_total:,} | {p_model:,} (Plant::advance) | {100 * (p_total / p_model - 1):.1f} % |")
+print(f"| NdoSmcController (fmi2SetReal + fmi2GetReal + fmi2DoStep) | {c_total:,} | {c_model:,} (NdoSmc: observer update, output, advance) | {100 * (c_total / c_model - 1):.1f} % |")
+PY
+cat "$out/rust.md"
