@@ -54,7 +54,7 @@ LABELS: dict[str, str] = {
     "a0": "(a0) Rust FMUs, fmpy master through fmpy's FMU2Slave wrappers (before)",
     "b": "(b) Rust FMUs, libcosim native master (libcosimpy 0.0.6, simulate_until)",
     "b_bare": "(b') as (b), nothing observed",
-    "b2": "(b2) Rust FMUs, ECOS native master (ecospy 0.7.2, optional extra), nothing recorded",
+    "b2": "(b2) Rust FMUs, ECOS native master (ecospy 0.7.2), nothing recorded",
     "c": "(c) plain Python/NumPy closed loop (pymodel)",
     "d": "(d) PythonFMU 0.7.0 FMUs of (c), fmpy master",
 }
@@ -721,13 +721,15 @@ def report_markdown(rep: BenchReport) -> str:
             f"{c_step / b0['model_ns']:.0f}x: a native master can approach but not pass it.",
         ]
     _, steps = _time_grid(0.0, rep.stop, rep.step, accumulate=False)
-    substeps = [math.ceil(h / pymodel.PLANT_DEFAULTS["max_step"]) for h in steps]
+    max_step = pymodel.PLANT_DEFAULTS["max_step"]
+    substeps = [pymodel.substeps(h, max_step, pymodel.MAX_SUBSTEPS) for h in steps]
     lines += [
         "",
-        f"Plant sub-steps per communication step (`ceil(h / max_step)` on the step sizes the "
-        f"master passes, `t_(k+1) - t_k` in double): mean {statistics.fmean(substeps):.2f} "
-        f"(10 for an exact 1 ms, 11 when `h` is one ulp above it; {sum(x > 10 for x in substeps)}"
-        f" of {len(substeps)} steps).",
+        f"Plant sub-steps per communication step (on the step sizes the master passes, "
+        f"`t_(k+1) - t_k` in double, which is 1 ms give or take an ulp): mean "
+        f"{statistics.fmean(substeps):.2f}, {sum(x != 10 for x in substeps)} of {len(substeps)} "
+        f"steps other than 10 (a step above a multiple of `max_step` by rounding only takes "
+        f"that multiple).",
     ]
     if rep.agreement:
         lines += [

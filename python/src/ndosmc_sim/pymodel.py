@@ -130,7 +130,7 @@ def _channels(p: Mapping[str, Any], name: str) -> np.ndarray:
     return np.array([float(p[f"{name}{i}"]) for i in range(1, 5)])
 
 
-def _substeps(h: float, max_step: float, limit: int) -> int:
+def substeps(h: float, max_step: float, limit: int) -> int:
     """``ceil(h / max_step * (1 - 1e-9))`` with the guards of the Rust code (a step that exceeds a
     multiple of ``max_step`` only by rounding takes that multiple, as there)."""
     if not (max_step > 0.0 and math.isfinite(max_step) and math.isfinite(h) and h > 0.0):
@@ -338,7 +338,7 @@ class PlantModel:
         Raises ``FloatingPointError`` (the FMU's ``fmi2Discard``) when the state diverges;
         the state then stays at ``t``.
         """
-        n = _substeps(h, self.max_step, MAX_SUBSTEPS)
+        n = substeps(h, self.max_step, MAX_SUBSTEPS)
         x = self.state
         t_start = t
         onset, enabled = self.onset, self.dist_enabled
