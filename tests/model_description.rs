@@ -139,8 +139,7 @@ fn the_python_paper_preset_is_the_rust_one() {
         env!("CARGO_MANIFEST_DIR")
     );
     let committed = std::fs::read_to_string(&path).unwrap_or_default();
-    let generated =
-        models::ControllerFmu::preset_json(&ndosmc::control::ControllerConfig::paper());
+    let generated = models::ControllerFmu::preset_json(&ndosmc::control::ControllerConfig::paper());
     assert!(
         committed == generated,
         "{path} is out of date with ControllerConfig::paper(); refresh it with \
