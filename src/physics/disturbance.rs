@@ -73,13 +73,32 @@ impl DisturbanceProfile {
         self.scaled(&self.matched_amplitude, t, active)
     }
 
-    fn scaled(&self, amplitude: &[f64; 4], t: f64, active: bool) -> [f64; 4] {
+    /// Both the mismatched and the matched disturbances at `t` on the chosen side of the
+    /// onset, with the sine evaluated once (the integrator's hot path).
+    pub fn both_on_side(&self, t: f64, active: bool) -> ([f64; 4], [f64; 4]) {
+        match self.envelope(t, active) {
+            None => ([0.0; 4], [0.0; 4]),
+            Some(envelope) => (
+                self.mismatched_amplitude.map(|a| a * envelope),
+                self.matched_amplitude.map(|a| a * envelope),
+            ),
+        }
+    }
+
+    /// The time law `sin(omega*(t - origin))`, or `None` where the disturbance is off.
+    fn envelope(&self, t: f64, active: bool) -> Option<f64> {
         if !(self.enabled && active) {
-            return [0.0; 4];
+            return None;
         }
         let phase_origin = if self.smooth_start { self.onset } else { 0.0 };
-        let envelope = (self.omega * (t - phase_origin)).sin();
-        amplitude.map(|a| a * envelope)
+        Some((self.omega * (t - phase_origin)).sin())
+    }
+
+    fn scaled(&self, amplitude: &[f64; 4], t: f64, active: bool) -> [f64; 4] {
+        match self.envelope(t, active) {
+            None => [0.0; 4],
+            Some(envelope) => amplitude.map(|a| a * envelope),
+        }
     }
 }
 

@@ -86,6 +86,7 @@ impl Plant {
         let n = self.substeps(h);
         let mut state = *as_array(x);
         let mut t_start = t;
+        let mut forcing = ForcingCache::default();
         for j in 1..=n {
             // Sub-step ends are computed from t, not accumulated, so the last one is t + h.
             let t_end = if j == n {
@@ -95,10 +96,10 @@ impl Plant {
             };
             if self.disturbance.onset_inside(t_start, t_end) {
                 let onset = self.disturbance.onset;
-                state = self.one_sided_step(&state, t_start, onset, u, d_ext);
-                state = self.one_sided_step(&state, onset, t_end, u, d_ext);
+                state = self.one_sided_step(&state, t_start, onset, u, d_ext, &mut forcing);
+                state = self.one_sided_step(&state, onset, t_end, u, d_ext, &mut forcing);
             } else {
-                state = self.one_sided_step(&state, t_start, t_end, u, d_ext);
+                state = self.one_sided_step(&state, t_start, t_end, u, d_ext, &mut forcing);
             }
             t_start = t_end;
         }
@@ -114,20 +115,46 @@ impl Plant {
         t_end: f64,
         u: &[f64; 4],
         d_ext: &[f64; 4],
+        forcing: &mut ForcingCache,
     ) -> [f64; N_STATES] {
         let active = self.disturbance.is_active(t_start);
         let rhs = |t: f64,
                    state: &[f64; N_STATES]|
          -> Result<[f64; N_STATES], std::convert::Infallible> {
-            let airframe = self.airframe_at(t);
-            let profile = self.disturbance.mismatched_on_side(t, active);
-            let d: [f64; 4] = std::array::from_fn(|i| profile[i] + d_ext[i]);
-            let dm = self.disturbance.matched_on_side(t, active);
+            let (airframe, d, dm) = forcing.at(t, active, || {
+                let (profile, dm) = self.disturbance.both_on_side(t, active);
+                let d: [f64; 4] = std::array::from_fn(|i| profile[i] + d_ext[i]);
+                (self.airframe_at(t), d, dm)
+            });
             Ok(derivative_of(&airframe, state, u, &d, &dm))
         };
         match rk4_step(t_start, t_end, x, rhs) {
             Ok(next) => next,
             Err(never) => match never {},
+        }
+    }
+}
+
+/// The time-dependent terms of the right-hand side (airframe, mismatched and matched
+/// disturbance) at the last time they were evaluated. RK4 evaluates them twice at each
+/// mid-point and once more at each sub-step boundary shared by two sub-steps; the cache
+/// computes each time once, with the same result bit for bit.
+#[derive(Default)]
+struct ForcingCache {
+    last: Option<(u64, bool, Forcing)>,
+}
+
+type Forcing = (Airframe, [f64; 4], [f64; 4]);
+
+impl ForcingCache {
+    fn at(&mut self, t: f64, active: bool, compute: impl FnOnce() -> Forcing) -> Forcing {
+        match self.last {
+            Some((bits, side, forcing)) if bits == t.to_bits() && side == active => forcing,
+            _ => {
+                let forcing = compute();
+                self.last = Some((t.to_bits(), active, forcing));
+                forcing
+            }
         }
     }
 }
