@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{564c2be4-861b-3769-9082-b240fc41b5a3}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{266c5699-1545-9923-3daa-5de96d6cdced}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NdoSmcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -227,16 +227,16 @@
       <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
     <ScalarVariable name="k1" valueReference="60" description="Proportional reaching gain k of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="5.0"/>
+      <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="k2" valueReference="61" description="Proportional reaching gain k of the nominal SMC, eq. 13 (pitch)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="5.0"/>
+      <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="k3" valueReference="62" description="Proportional reaching gain k of the nominal SMC, eq. 13 (yaw)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="5.0"/>
+      <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="k4" valueReference="63" description="Proportional reaching gain k of the nominal SMC, eq. 13 (altitude)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="5.0"/>
+      <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="eta1" valueReference="64" description="Switching gain eta of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="2.0"/>
@@ -311,16 +311,16 @@
       <Real unit="1/s" min="0.0" start="200.0"/>
     </ScalarVariable>
     <ScalarVariable name="rho1" valueReference="88" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="0.99" start="0.01"/>
+      <Real unit="1" min="0.0" max="0.49" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="rho2" valueReference="89" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="0.99" start="0.05"/>
+      <Real unit="1" min="0.0" max="0.49" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="rho3" valueReference="90" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="0.99" start="0.03"/>
+      <Real unit="1" min="0.0" max="0.49" start="0.03"/>
     </ScalarVariable>
     <ScalarVariable name="rho4" valueReference="91" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="0.99" start="0.07"/>
+      <Real unit="1" min="0.0" max="0.49" start="0.07"/>
     </ScalarVariable>
     <ScalarVariable name="observer_error_bound1" valueReference="92" description="Bound of the observer error |d - d_hat| for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.001"/>
@@ -412,18 +412,18 @@
       <Unknown index="30" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
       <Unknown index="31" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
       <Unknown index="32" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="42" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="43" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="44" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
       <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
       <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
       <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>

@@ -15,7 +15,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use fmi_sys::fmi2 as sys;
 
-use super::instance::{Instance, Snapshot, Status};
+use super::instance::{Instance, Phase, Snapshot, Status};
 use super::logging::{Logger, Severity, log_raw, to_c_string};
 use super::model::Model;
 use super::uri::file_uri_to_path;
@@ -25,16 +25,57 @@ const COMPONENT_MAGIC: u64 = 0x4E44_4F53_4D43_4932; // "NDOSMCI2"
 /// Marks a live FMU state snapshot.
 const SNAPSHOT_MAGIC: u64 = 0x4E44_4F53_4D43_5332; // "NDOSMCS2"
 
+/// 64-bit FNV-1a of a model's GUID: tells the models of this project apart with a plain
+/// integer, so that a component or FMU state of another model is refused without reading
+/// anything of it beyond its fixed header.
+const fn model_tag(guid: &str) -> u64 {
+    let bytes = guid.as_bytes();
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut i = 0;
+    while i < bytes.len() {
+        hash = (hash ^ bytes[i] as u64).wrapping_mul(0x0000_0100_0000_01B3);
+        i += 1;
+    }
+    hash
+}
+
+/// The first 16 bytes of every object whose pointer this library hands to a master.
+#[repr(C)]
+#[derive(Clone, Copy, PartialEq, Eq)]
+struct Header {
+    magic: u64,
+    tag: u64,
+}
+
+impl Header {
+    fn new<M: Model>(magic: u64) -> Self {
+        Self {
+            magic,
+            tag: model_tag(M::GUID),
+        }
+    }
+
+    /// Whether `ptr` starts with this header. Only the two integers are read.
+    ///
+    /// # Safety
+    /// `ptr` is non-NULL and points to at least 16 readable bytes: by the FMI contract it is
+    /// a pointer this library returned (possibly for another model, which is refused).
+    unsafe fn is_at(self, ptr: *const c_void) -> bool {
+        // SAFETY: see above; the read is unaligned-safe and of plain integers.
+        let found = unsafe { ptr.cast::<Header>().read_unaligned() };
+        found == self
+    }
+}
+
 #[repr(C)]
 struct Component<M: Model> {
-    magic: u64,
-    guid: &'static str,
+    header: Header,
     instance: Instance<M>,
 }
 
 #[repr(C)]
 struct BoxedSnapshot<M: Model> {
-    magic: u64,
+    header: Header,
     snapshot: Snapshot<M>,
 }
 
@@ -63,28 +104,49 @@ unsafe fn component<'a, M: Model>(c: sys::fmi2Component) -> Option<&'a mut Compo
     if c.is_null() {
         return None;
     }
-    let component = c.cast::<Component<M>>();
     // SAFETY: a non-NULL component is, by the FMI contract, a pointer this library returned
-    // from fmi2Instantiate; the magic number and GUID catch a freed or foreign instance in
-    // the common cases.
+    // from fmi2Instantiate; the header catches a freed instance (its magic is cleared) or one
+    // of another model in the common cases.
     unsafe {
-        if (*component).magic != COMPONENT_MAGIC || (*component).guid != M::GUID {
+        if !Header::new::<M>(COMPONENT_MAGIC).is_at(c) {
             return None;
         }
-        Some(&mut *component)
+        Some(&mut *c.cast::<Component<M>>())
     }
 }
 
-/// Run `body` on the instance behind `c`, catching panics.
+/// Run `body` on the instance behind `c`, catching panics. An instance in phase Fatal
+/// refuses the call before any argument is looked at.
 unsafe fn with_instance<M: Model>(
     c: sys::fmi2Component,
     function: &'static str,
+    body: impl FnOnce(&mut Instance<M>) -> Status,
+) -> sys::fmi2Status {
+    unsafe { guarded::<M>(c, function, false, body) }
+}
+
+/// [`with_instance`] that also runs in phase Fatal (releasing memory must always work).
+unsafe fn with_instance_even_if_fatal<M: Model>(
+    c: sys::fmi2Component,
+    function: &'static str,
+    body: impl FnOnce(&mut Instance<M>) -> Status,
+) -> sys::fmi2Status {
+    unsafe { guarded::<M>(c, function, true, body) }
+}
+
+unsafe fn guarded<M: Model>(
+    c: sys::fmi2Component,
+    function: &'static str,
+    even_if_fatal: bool,
     body: impl FnOnce(&mut Instance<M>) -> Status,
 ) -> sys::fmi2Status {
     // SAFETY: see `component`.
     let Some(component) = (unsafe { component::<M>(c) }) else {
         return sys::fmi2Status_fmi2Error;
     };
+    if !even_if_fatal && component.instance.phase() == Phase::Fatal {
+        return to_status(component.instance.refuse_fatal(function));
+    }
     let instance: *mut Instance<M> = &mut component.instance;
     // SAFETY: `instance` stays valid during the call; after a panic it is only used to
     // record the fatal state, which is plain field writes and a log call.
@@ -200,8 +262,8 @@ unsafe fn instantiate_checked<M: Model>(
         );
         std::ptr::null_mut()
     };
-    let Some(name) = name.filter(|n| !n.is_empty()) else {
-        return refuse("instanceName is NULL or empty".to_string());
+    let Some(name) = name.filter(|n| !n.trim().is_empty()) else {
+        return refuse("instanceName is NULL, empty or only white space".to_string());
     };
     if fmu_type != sys::fmi2Type_fmi2CoSimulation {
         return refuse(format!(
@@ -238,8 +300,7 @@ unsafe fn instantiate_checked<M: Model>(
         },
     }
     let component = Box::new(Component::<M> {
-        magic: COMPONENT_MAGIC,
-        guid: M::GUID,
+        header: Header::new::<M>(COMPONENT_MAGIC),
         instance: Instance::new(logger),
     });
     Box::into_raw(component).cast::<c_void>()
@@ -250,7 +311,7 @@ pub unsafe fn free_instance<M: Model>(c: sys::fmi2Component) {
     let _ = catch_unwind(AssertUnwindSafe(|| unsafe {
         if let Some(component) = component::<M>(c) {
             // Clear the magic so that a use after free is refused in most cases.
-            component.magic = 0;
+            component.header.magic = 0;
             drop(Box::from_raw(c.cast::<Component<M>>()));
         }
     }));
@@ -490,19 +551,18 @@ unsafe fn snapshot<'a, M: Model>(state: sys::fmi2FMUstate) -> Option<&'a mut Box
     if state.is_null() {
         return None;
     }
-    let boxed = state.cast::<BoxedSnapshot<M>>();
     // SAFETY: as for components, a non-NULL state is one this library returned.
     unsafe {
-        if (*boxed).magic != SNAPSHOT_MAGIC || (*boxed).snapshot.guid() != M::GUID {
+        if !Header::new::<M>(SNAPSHOT_MAGIC).is_at(state) {
             return None;
         }
-        Some(&mut *boxed)
+        Some(&mut *state.cast::<BoxedSnapshot<M>>())
     }
 }
 
 fn new_state<M: Model>(snapshot: Snapshot<M>) -> sys::fmi2FMUstate {
     Box::into_raw(Box::new(BoxedSnapshot {
-        magic: SNAPSHOT_MAGIC,
+        header: Header::new::<M>(SNAPSHOT_MAGIC),
         snapshot,
     }))
     .cast::<c_void>()
@@ -562,13 +622,13 @@ pub unsafe fn free_fmu_state<M: Model>(
 ) -> sys::fmi2Status {
     const F: &str = "fmi2FreeFMUstate";
     unsafe {
-        with_instance::<M>(c, F, |inst| {
+        with_instance_even_if_fatal::<M>(c, F, |inst| {
             if state.is_null() || (*state).is_null() {
                 return Status::Ok;
             }
             match snapshot::<M>(*state) {
                 Some(saved) => {
-                    saved.magic = 0;
+                    saved.header.magic = 0;
                     drop(Box::from_raw((*state).cast::<BoxedSnapshot<M>>()));
                     *state = std::ptr::null_mut();
                     Status::Ok

@@ -102,20 +102,13 @@ pub enum Status {
 /// A saved FMU state (`fmi2FMUstate` points to one of these).
 #[derive(Clone, Debug)]
 pub struct Snapshot<M> {
-    guid: &'static str,
     model: M,
     phase: Phase,
     time: f64,
     start_time: f64,
     stop_time: Option<f64>,
     dirty: bool,
-}
-
-impl<M> Snapshot<M> {
-    /// The GUID of the model that took this snapshot.
-    pub fn guid(&self) -> &'static str {
-        self.guid
-    }
+    wants_termination: bool,
 }
 
 /// Identifies serialized FMU states of this project (and their format version).
@@ -210,14 +203,19 @@ impl<M: Model> Instance<M> {
         Status::Fatal
     }
 
+    /// Refuse a call because the instance had a fatal error.
+    pub fn refuse_fatal(&self, function: &str) -> Status {
+        self.logger.log(
+            Severity::Fatal,
+            &format!("{function}: refused, the instance had a fatal error; free it"),
+        );
+        Status::Fatal
+    }
+
     /// Refuse the call unless the instance is in one of `allowed`.
     fn require(&mut self, function: &str, allowed: &[Phase]) -> Result<(), Status> {
         if self.phase == Phase::Fatal {
-            self.logger.log(
-                Severity::Fatal,
-                &format!("{function}: refused, the instance had a fatal error; free it"),
-            );
-            return Err(Status::Fatal);
+            return Err(self.refuse_fatal(function));
         }
         if allowed.contains(&self.phase) {
             return Ok(());
@@ -238,7 +236,14 @@ impl<M: Model> Instance<M> {
         }
         match self.logger.set_debug_categories(logging_on, categories) {
             Ok(()) => Status::Ok,
-            Err(message) => self.fail("fmi2SetDebugLogging", &message),
+            // An unknown name is the master's slip, not a reason to stop the simulation.
+            Err(message) => {
+                self.logger.log(
+                    Severity::Warning,
+                    &format!("fmi2SetDebugLogging: {message}"),
+                );
+                Status::Warning
+            }
         }
     }
 
@@ -621,13 +626,13 @@ impl<M: Model> Instance<M> {
     pub fn snapshot(&mut self) -> Result<Snapshot<M>, Status> {
         self.require("fmi2GetFMUstate", CAN_USE_STATE)?;
         Ok(Snapshot {
-            guid: M::GUID,
             model: self.model.clone(),
             phase: self.phase,
             time: self.time,
             start_time: self.start_time,
             stop_time: self.stop_time,
             dirty: self.dirty,
+            wants_termination: self.wants_termination,
         })
     }
 
@@ -642,7 +647,7 @@ impl<M: Model> Instance<M> {
         self.start_time = snapshot.start_time;
         self.stop_time = snapshot.stop_time;
         self.dirty = snapshot.dirty;
-        self.wants_termination = false;
+        self.wants_termination = snapshot.wants_termination;
         Status::Ok
     }
 
@@ -663,6 +668,7 @@ impl<M: Model> Instance<M> {
         out.bool(snapshot.stop_time.is_some());
         out.f64(snapshot.stop_time.unwrap_or(0.0));
         out.bool(snapshot.dirty);
+        out.bool(snapshot.wants_termination);
         snapshot.model.save(&mut out);
         out.into_bytes()
     }
@@ -685,25 +691,32 @@ impl<M: Model> Instance<M> {
         }
         let phase_code = input.bytes(1)?[0];
         let phase = Phase::from_code(phase_code)
-            .ok_or_else(|| format!("unknown state-machine phase {phase_code}"))?;
+            .filter(|p| *p != Phase::Fatal)
+            .ok_or_else(|| {
+                format!("phase code {phase_code} is not a state that can be restored")
+            })?;
         let time = input.f64()?;
         let start_time = input.f64()?;
         let has_stop = input.bool()?;
         let stop = input.f64()?;
+        if !(time.is_finite() && start_time.is_finite() && stop.is_finite()) {
+            return Err("the serialized FMU state holds a non-finite time".into());
+        }
         let dirty = input.bool()?;
+        let wants_termination = input.bool()?;
         let mut model = M::new();
         model.load(&mut input)?;
         if !input.is_empty() {
             return Err("the serialized FMU state has trailing bytes".into());
         }
         Ok(Snapshot {
-            guid: M::GUID,
             model,
             phase,
             time,
             start_time,
             stop_time: has_stop.then_some(stop),
             dirty,
+            wants_termination,
         })
     }
 
@@ -719,7 +732,7 @@ impl<M: Model> Instance<M> {
                 text.push_str(", ");
             }
             let name = M::INFO.variables.get(*vr as usize).map_or("?", |v| v.name);
-            let _ = write!(text, "{name}#{vr}={value:?}");
+            let _ = write!(text, "{name}[vr {vr}]={value:?}");
         }
         text.push(')');
         text

@@ -89,8 +89,11 @@ impl Logger {
     }
 
     /// `fmi2SetDebugLogging`: with no category named, switch the debug categories (`logEvents`,
-    /// `logAll`) on or off and keep the status categories on; otherwise switch the named
-    /// categories. An unknown name is refused and nothing changes.
+    /// `logAll`) on or off and keep the status categories on. With categories and
+    /// `logging_on`, only the named categories among the debug ones are on afterwards (FMI 2.0,
+    /// 2.1.5), and named status categories are switched on; with categories and not
+    /// `logging_on`, the named ones are switched off. Unknown names are ignored and reported
+    /// in the `Err`, the known ones still take effect.
     pub fn set_debug_categories(
         &mut self,
         logging_on: bool,
@@ -103,24 +106,29 @@ impl Logger {
             }
             return Ok(());
         }
-        let mut indices = Vec::with_capacity(categories.len());
+        let mut unknown = Vec::new();
+        if logging_on {
+            for (enabled, (name, _)) in self.enabled.iter_mut().zip(LOG_CATEGORIES) {
+                if matches!(*name, "logEvents" | "logAll") {
+                    *enabled = false;
+                }
+            }
+        }
         for category in categories {
-            let index = LOG_CATEGORIES
-                .iter()
-                .position(|(name, _)| name == category)
-                .ok_or_else(|| {
-                    let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
-                    format!(
-                        "unknown log category \"{category}\"; the declared categories are {}",
-                        known.join(", ")
-                    )
-                })?;
-            indices.push(index);
+            match LOG_CATEGORIES.iter().position(|(name, _)| name == category) {
+                Some(index) => self.enabled[index] = logging_on,
+                None => unknown.push(category.as_str()),
+            }
         }
-        for index in indices {
-            self.enabled[index] = logging_on;
+        if unknown.is_empty() {
+            return Ok(());
         }
-        Ok(())
+        let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
+        Err(format!(
+            "unknown log category \"{}\" ignored; the declared categories are {}",
+            unknown.join("\", \""),
+            known.join(", ")
+        ))
     }
 
     /// Whether a message of this severity would reach the master.
@@ -129,7 +137,8 @@ impl Logger {
     }
 
     /// Send `message` to the master. The text is passed as the argument of a `"%s"` format,
-    /// so a `%` in it never reaches the master's printf.
+    /// so a `%` in it never reaches the master's printf, and `#` is doubled, as FMI 2.0 asks
+    /// of a literal `#`.
     pub fn log(&self, severity: Severity, message: &str) {
         if !self.is_enabled(severity) {
             return;
@@ -157,7 +166,8 @@ pub(crate) fn log_raw(
         return;
     };
     let category = to_c_string(severity.category());
-    let text = to_c_string(message);
+    // '#' starts a variable reference (#r12#) in FMI log messages; a literal one is "##".
+    let text = to_c_string(&message.replace('#', "##"));
     const FORMAT: &[u8] = b"%s\0";
     // SAFETY: the master gave us this logger; every string is NUL-terminated and outlives the
     // call, and the format "%s" consumes exactly the one variadic argument passed.

@@ -164,6 +164,10 @@ impl<'a> StateReader<'a> {
         self.bytes = rest;
         Ok(head)
     }
+    /// How many bytes are left to read.
+    pub fn remaining(&self) -> usize {
+        self.bytes.len()
+    }
     /// Whether every byte was consumed.
     pub fn is_empty(&self) -> bool {
         self.bytes.is_empty()

@@ -114,6 +114,17 @@ fn a_panic_becomes_fatal_and_the_instance_refuses_further_work() {
             exports::get_real::<Doubler>(c, vr.as_ptr(), 1, out.as_mut_ptr()),
             sys::fmi2Status_fmi2Fatal
         );
+        // Even a call with bad arguments is refused as Fatal, before its arguments are read.
+        assert_eq!(
+            exports::get_real::<Doubler>(c, std::ptr::null(), 3, std::ptr::null_mut()),
+            sys::fmi2Status_fmi2Fatal
+        );
+        // Releasing memory still works.
+        let mut no_state: sys::fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            exports::free_fmu_state::<Doubler>(c, &mut no_state),
+            sys::fmi2Status_fmi2OK
+        );
         exports::free_instance::<Doubler>(c);
     }
 }

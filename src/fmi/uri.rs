@@ -32,8 +32,10 @@ fn percent_decode(text: &str) -> Result<String, String> {
         if bytes[i] == b'%' {
             let hex = bytes
                 .get(i + 1..i + 3)
+                .filter(|h| h.iter().all(u8::is_ascii_hexdigit))
                 .and_then(|h| std::str::from_utf8(h).ok())
                 .and_then(|h| u8::from_str_radix(h, 16).ok())
+                .filter(|&b| b != 0)
                 .ok_or_else(|| format!("bad percent-escape in \"{text}\""))?;
             decoded.push(hex);
             i += 3;
@@ -77,6 +79,8 @@ mod tests {
         assert!(file_uri_to_path("http://example.org/x").is_err());
         assert!(file_uri_to_path("file://server/share").is_err());
         assert!(file_uri_to_path("file:///tmp/%zz").is_err());
+        assert!(file_uri_to_path("file:///tmp/%+1").is_err());
+        assert!(file_uri_to_path("file:///tmp/a%00b").is_err());
         assert!(file_uri_to_path("file:relative/path").is_err());
     }
 }

@@ -24,14 +24,15 @@ pub struct Plant {
 }
 
 impl Default for Plant {
-    /// Table 1, eq. 37 and eq. 38, RK4 sub-steps of at most 1 ms (one sub-step per 1 ms
-    /// communication step; 0.1 ms changes the closed-loop metrics by less than 1e-15).
+    /// Table 1, eq. 37 and eq. 38, RK4 sub-steps of at most 0.1 ms, the `Quadrotor` FMU's
+    /// default (1 ms changes the closed-loop metrics by less than 1e-15 but leaves less
+    /// margin for longer communication steps).
     fn default() -> Self {
         Self {
             airframe: Airframe::default(),
             disturbance: DisturbanceProfile::default(),
             inertia: InertiaVariation::default(),
-            max_step: 1e-3,
+            max_step: 1e-4,
         }
     }
 }

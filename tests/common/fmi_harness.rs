@@ -178,6 +178,8 @@ unsafe impl Send for Instance<'_> {}
 
 /// `fmi2OK`
 pub const OK: sys::fmi2Status = sys::fmi2Status_fmi2OK;
+/// `fmi2Warning`
+pub const WARNING: sys::fmi2Status = sys::fmi2Status_fmi2Warning;
 /// `fmi2Discard`
 pub const DISCARD: sys::fmi2Status = sys::fmi2Status_fmi2Discard;
 /// `fmi2Error`

@@ -194,3 +194,25 @@ fn state_machine_and_bad_references() {
     assert_eq!(fmu.set_real(&[vr::U1], &[1.0]), ERROR);
     assert!(fmu.logged(&["U1", "cannot be set"]));
 }
+
+#[test]
+fn a_state_of_the_other_fmu_is_refused() {
+    // Both FMUs live in one process in a closed loop: mixing up their states is a realistic
+    // master error and must be an error, not a read of foreign memory.
+    let plant_lib = Library::load("quadrotor_fmu", ndosmc::models::QuadrotorFmu::GUID);
+    let plant = plant_lib.instantiate("cross-plant");
+    plant.initialize();
+    let (status, mut plant_state) = plant.get_state();
+    assert_eq!(status, OK);
+    let fmu = library().instantiate("cross-controller");
+    fmu.initialize();
+    assert_eq!(fmu.set_state(plant_state), ERROR);
+    assert!(fmu.logged(&["fmi2SetFMUstate", "not a state of this FMU"]));
+    assert_eq!(fmu.reset(), OK);
+    let (status, mut own) = fmu.get_state();
+    assert_eq!(status, OK);
+    assert_eq!(plant.set_state(own), ERROR);
+    assert_eq!(fmu.free_state(&mut own), OK);
+    assert_eq!(plant.reset(), OK);
+    assert_eq!(plant.free_state(&mut plant_state), OK);
+}

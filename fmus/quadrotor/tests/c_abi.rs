@@ -5,7 +5,7 @@
 mod harness;
 
 use fmi_sys::fmi2 as sys;
-use harness::{DISCARD, ERROR, FATAL, Instance, Library, OK, logged};
+use harness::{DISCARD, ERROR, FATAL, Instance, Library, OK, WARNING, logged};
 use ndosmc::fmi::model::Model;
 use ndosmc::models::QuadrotorFmu;
 use ndosmc::models::quadrotor::variables::vr;
@@ -84,6 +84,14 @@ fn instantiate_refuses_wrong_guid_type_and_callbacks() {
 
     let empty = lib.instantiate_with("", sys::fmi2Type_fmi2CoSimulation, &lib.guid, None, false);
     assert!(empty.is_none());
+    let blank = lib.instantiate_with(
+        "  \t",
+        sys::fmi2Type_fmi2CoSimulation,
+        &lib.guid,
+        None,
+        false,
+    );
+    assert!(blank.is_none());
 
     let guid = std::ffi::CString::new(lib.guid.clone()).unwrap();
     let name = std::ffi::CString::new("no-callbacks").unwrap();
@@ -403,8 +411,34 @@ fn debug_logging_categories() {
     fmu.initialize();
     assert!(fmu.logged(&["fmi2SetupExperiment(startTime=0"]));
     assert_eq!(fmu.set_debug_logging(false, &[]), OK);
-    assert_eq!(fmu.set_debug_logging(true, &["noSuchCategory"]), ERROR);
+    // An unknown category is a warning; the instance carries on.
+    assert_eq!(fmu.set_debug_logging(true, &["noSuchCategory"]), WARNING);
     assert!(fmu.logged(&["unknown log category", "noSuchCategory", "logEvents"]));
+    assert_eq!(fmu.do_step(0.0, 1e-3), OK);
+}
+
+#[test]
+fn naming_categories_narrows_the_debug_messages_to_them() {
+    let fmu = library().instantiate("narrow");
+    assert_eq!(fmu.set_debug_logging(true, &[]), OK);
+    fmu.initialize();
+    assert!(fmu.logged(&["fmi2ExitInitializationMode()"]));
+    // FMI 2.0, 2.1.5: with categories, only those debug messages are output.
+    assert_eq!(fmu.set_debug_logging(true, &["logEvents"]), OK);
+    assert_eq!(fmu.do_step(0.0, 1e-3), OK);
+    assert!(!fmu.logged(&["fmi2DoStep(currentCommunicationPoint=0"]));
+    assert_eq!(fmu.set_debug_logging(true, &["logAll"]), OK);
+    assert_eq!(fmu.do_step(1e-3, 1e-3), OK);
+    assert!(fmu.logged(&["fmi2DoStep(currentCommunicationPoint=0.001"]));
+}
+
+#[test]
+fn a_literal_hash_in_a_message_is_doubled() {
+    let lib = library();
+    let co = sys::fmi2Type_fmi2CoSimulation;
+    let fmu = lib.instantiate_with("hash", co, &lib.guid, Some("ftp://host/#r1#"), false);
+    assert!(fmu.is_some());
+    assert!(logged("hash", &["ftp://host/##r1##"]));
 }
 
 #[test]

@@ -7,7 +7,7 @@ use crate::control::{
     ControlOutput, ControllerConfig, Mode, NdoSmc, ReferenceSample, SwitchingLaw, paper_reference,
 };
 use crate::fmi::model::{Model, StateReader, StateWriter, StepError};
-use crate::fmi::spec::ModelInfo;
+use crate::fmi::spec::{Causality, ModelInfo, Start};
 use crate::physics::State;
 use variables::vr;
 
@@ -70,18 +70,18 @@ impl ControllerFmu {
         };
         variables::VARIABLES
             .iter()
-            .filter(|v| v.causality == crate::fmi::spec::Causality::Parameter)
+            .filter(|v| v.causality == Causality::Parameter)
             .filter_map(|v| {
                 let (old, new) = match v.start {
-                    crate::fmi::spec::Start::Real(_) => (
+                    Start::Real(_) => (
                         PresetValue::Real(defaults.get_real(v.vr)),
                         PresetValue::Real(preset.get_real(v.vr)),
                     ),
-                    crate::fmi::spec::Start::Integer(_) => (
+                    Start::Integer(_) => (
                         PresetValue::Integer(defaults.get_integer(v.vr)),
                         PresetValue::Integer(preset.get_integer(v.vr)),
                     ),
-                    crate::fmi::spec::Start::Boolean(_) => (
+                    Start::Boolean(_) => (
                         PresetValue::Boolean(defaults.get_boolean(v.vr)),
                         PresetValue::Boolean(preset.get_boolean(v.vr)),
                     ),
@@ -327,25 +327,26 @@ impl Model for ControllerFmu {
     }
 
     fn save(&self, out: &mut StateWriter) {
-        let mut values = Vec::new();
-        let controller = self
-            .controller
-            .clone()
-            .or_else(|| NdoSmc::new(self.config).ok());
+        // The parameters as set, through the table (so that even a configuration the
+        // controller would refuse round-trips), then the running controller if any, then the
+        // inputs and outputs as last seen.
+        for v in variables::VARIABLES {
+            if v.causality != Causality::Parameter {
+                continue;
+            }
+            match v.start {
+                Start::Real(_) => out.f64(self.get_real(v.vr)),
+                Start::Integer(_) => out.i32(self.get_integer(v.vr)),
+                Start::Boolean(_) => out.bool(self.get_boolean(v.vr)),
+            }
+        }
+        let mut running = Vec::new();
+        if let Some(controller) = &self.controller {
+            controller.save(&mut running);
+        }
         out.bool(self.controller.is_some());
-        if let Some(controller) = controller {
-            controller.save(&mut values);
-        }
-        out.i32(values.len() as i32);
-        out.f64s(&values);
-        // The parameters as set, which may differ from the running controller's before a
-        // reset, and the inputs and outputs as last seen.
-        let mut config = Vec::new();
-        if let Ok(probe) = NdoSmc::new(self.config) {
-            probe.save(&mut config);
-        }
-        out.i32(config.len() as i32);
-        out.f64s(&config);
+        out.i32(running.len() as i32);
+        out.f64s(&running);
         out.f64s(self.measured.as_slice());
         for part in [
             &self.external_reference.value,
@@ -366,18 +367,29 @@ impl Model for ControllerFmu {
     }
 
     fn load(&mut self, input: &mut StateReader<'_>) -> Result<(), String> {
-        let read_block = |input: &mut StateReader<'_>| -> Result<Vec<f64>, String> {
-            let n = usize::try_from(input.i32()?).map_err(|_| "bad block length".to_string())?;
-            let mut values = vec![0.0; n];
-            input.f64s(&mut values)?;
-            Ok(values)
-        };
+        for v in variables::VARIABLES {
+            if v.causality != Causality::Parameter {
+                continue;
+            }
+            match v.start {
+                Start::Real(_) => self.set_real(v.vr, input.f64()?),
+                Start::Integer(_) => self.set_integer(v.vr, input.i32()?),
+                Start::Boolean(_) => self.set_boolean(v.vr, input.bool()?),
+            }
+        }
         let initialized = input.bool()?;
-        let running = read_block(input)?;
-        let params = read_block(input)?;
-        let controller = NdoSmc::load(&running).map_err(|e| e.to_string())?;
-        self.controller = initialized.then_some(controller);
-        self.config = *NdoSmc::load(&params).map_err(|e| e.to_string())?.config();
+        let n = usize::try_from(input.i32()?).map_err(|_| "bad block length".to_string())?;
+        // The length comes from outside: never allocate more than the bytes that are there.
+        if n > input.remaining() / 8 {
+            return Err("serialized FMU state is truncated".to_string());
+        }
+        let mut running = vec![0.0; n];
+        input.f64s(&mut running)?;
+        self.controller = if initialized {
+            Some(NdoSmc::load(&running).map_err(|e| e.to_string())?)
+        } else {
+            None
+        };
         input.f64s(self.measured.as_mut_slice())?;
         let r = &mut self.external_reference;
         input.f64s(&mut r.value)?;
@@ -401,7 +413,6 @@ impl Model for ControllerFmu {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::spec::{Causality, Start};
 
     fn with_start_values() -> ControllerFmu {
         let mut model = ControllerFmu::new();
@@ -465,6 +476,57 @@ mod tests {
         // eta is the paper's and the default's: not repeated.
         assert_eq!(get("eta1"), None);
         assert!(ControllerFmu::preset_values(&ControllerConfig::default()).is_empty());
+    }
+
+    #[test]
+    fn every_value_in_a_parameters_range_is_accepted_by_the_controller() {
+        for v in variables::VARIABLES {
+            if v.causality != Causality::Parameter || !matches!(v.start, Start::Real(_)) {
+                continue;
+            }
+            for bound in [v.min, v.max].into_iter().flatten() {
+                let mut model = with_start_values();
+                model.set_real(v.vr, bound);
+                assert!(
+                    NdoSmc::new(model.config).is_ok(),
+                    "{} = {bound} is in the table's range but refused by the controller",
+                    v.name
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn an_oversized_block_length_is_refused_without_allocating() {
+        let mut out = StateWriter::new();
+        ControllerFmu::new().save(&mut out);
+        let mut bytes = out.into_bytes();
+        // The i32 block length follows the parameters and the `initialized` flag.
+        let params: usize = variables::VARIABLES
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter)
+            .map(|v| match v.start {
+                Start::Real(_) => 8,
+                Start::Integer(_) => 4,
+                Start::Boolean(_) => 1,
+            })
+            .sum();
+        bytes[params + 1..params + 5].copy_from_slice(&i32::MAX.to_le_bytes());
+        let mut model = ControllerFmu::new();
+        let result = model.load(&mut StateReader::new(&bytes));
+        assert_eq!(result, Err("serialized FMU state is truncated".to_string()));
+    }
+
+    #[test]
+    fn a_refused_configuration_still_round_trips() {
+        let mut model = with_start_values();
+        model.set_real(vr::K_GAIN1, 0.0);
+        let mut out = StateWriter::new();
+        model.save(&mut out);
+        let bytes = out.into_bytes();
+        let mut copy = ControllerFmu::new();
+        copy.load(&mut StateReader::new(&bytes)).unwrap();
+        assert_eq!(copy.config, model.config);
     }
 
     #[test]

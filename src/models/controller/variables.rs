@@ -128,6 +128,9 @@ pub mod vr {
 }
 
 const POSITIVE: f64 = 1e-12;
+/// Above a relative uncertainty of 1/2 the input gain of the worst-case airframe may change
+/// sign and no gain schedule exists (`GainSchedule::new` refuses it).
+const RHO_MAX: f64 = 0.49;
 const INF: f64 = f64::INFINITY;
 
 /// The measured-state inputs.
@@ -140,6 +143,30 @@ const MEASURED: &[u32] = &[
     vr::DPSI,
     vr::Z,
     vr::DZ,
+];
+/// The measured state and the external reference: until the first step, a new measurement
+/// restarts the nominal model from it, so the nominal outputs depend on both.
+const MEASURED_AND_REFERENCE: &[u32] = &[
+    vr::PHI,
+    vr::DPHI,
+    vr::THETA,
+    vr::DTHETA,
+    vr::PSI,
+    vr::DPSI,
+    vr::Z,
+    vr::DZ,
+    vr::PHI_REF_EXT,
+    vr::PHI_REF_EXT_D,
+    vr::PHI_REF_EXT_DD,
+    vr::THETA_REF_EXT,
+    vr::THETA_REF_EXT_D,
+    vr::THETA_REF_EXT_DD,
+    vr::PSI_REF_EXT,
+    vr::PSI_REF_EXT_D,
+    vr::PSI_REF_EXT_DD,
+    vr::Z_REF_EXT,
+    vr::Z_REF_EXT_D,
+    vr::Z_REF_EXT_DD,
 ];
 /// The external reference inputs.
 const REFERENCE_INPUTS: &[u32] = &[
@@ -191,18 +218,18 @@ pub const VARIABLES: &[Variable] = &[
     Variable::real_output(vr::THETA_REF, "theta_ref", "rad", "Pitch reference in use").depends_on(REFERENCE_INPUTS),
     Variable::real_output(vr::PSI_REF, "psi_ref", "rad", "Yaw reference in use").depends_on(REFERENCE_INPUTS),
     Variable::real_output(vr::Z_REF, "z_ref", "m", "Altitude reference in use").depends_on(REFERENCE_INPUTS),
-    Variable::real_output(vr::PHI_N, "phi_n", "rad", "Nominal model: roll angle"),
-    Variable::real_output(vr::DPHI_N, "dphi_n", "rad/s", "Nominal model: roll rate state"),
-    Variable::real_output(vr::THETA_N, "theta_n", "rad", "Nominal model: pitch angle"),
-    Variable::real_output(vr::DTHETA_N, "dtheta_n", "rad/s", "Nominal model: pitch rate state"),
-    Variable::real_output(vr::PSI_N, "psi_n", "rad", "Nominal model: yaw angle"),
-    Variable::real_output(vr::DPSI_N, "dpsi_n", "rad/s", "Nominal model: yaw rate state"),
-    Variable::real_output(vr::Z_N, "z_n", "m", "Nominal model: altitude"),
-    Variable::real_output(vr::DZ_N, "dz_n", "m/s", "Nominal model: vertical velocity state"),
-    Variable::real_output(vr::S1, "s1", "rad/s", "Nominal sliding variable s = c*e + e' of the roll channel").depends_on(REFERENCE_INPUTS),
-    Variable::real_output(vr::S2, "s2", "rad/s", "Nominal sliding variable s = c*e + e' of the pitch channel").depends_on(REFERENCE_INPUTS),
-    Variable::real_output(vr::S3, "s3", "rad/s", "Nominal sliding variable s = c*e + e' of the yaw channel").depends_on(REFERENCE_INPUTS),
-    Variable::real_output(vr::S4, "s4", "m/s", "Nominal sliding variable s = c*e + e' of the altitude channel").depends_on(REFERENCE_INPUTS),
+    Variable::real_output(vr::PHI_N, "phi_n", "rad", "Nominal model: roll angle").depends_on(MEASURED_AND_REFERENCE),
+    Variable::real_output(vr::DPHI_N, "dphi_n", "rad/s", "Nominal model: roll rate state").depends_on(MEASURED_AND_REFERENCE),
+    Variable::real_output(vr::THETA_N, "theta_n", "rad", "Nominal model: pitch angle").depends_on(MEASURED_AND_REFERENCE),
+    Variable::real_output(vr::DTHETA_N, "dtheta_n", "rad/s", "Nominal model: pitch rate state").depends_on(MEASURED_AND_REFERENCE),
+    Variable::real_output(vr::PSI_N, "psi_n", "rad", "Nominal model: yaw angle").depends_on(MEASURED_AND_REFERENCE),
+    Variable::real_output(vr::DPSI_N, "dpsi_n", "rad/s", "Nominal model: yaw rate state").depends_on(MEASURED_AND_REFERENCE),
+    Variable::real_output(vr::Z_N, "z_n", "m", "Nominal model: altitude").depends_on(MEASURED_AND_REFERENCE),
+    Variable::real_output(vr::DZ_N, "dz_n", "m/s", "Nominal model: vertical velocity state").depends_on(MEASURED_AND_REFERENCE),
+    Variable::real_output(vr::S1, "s1", "rad/s", "Nominal sliding variable s = c*e + e' of the roll channel").depends_on(MEASURED_AND_REFERENCE),
+    Variable::real_output(vr::S2, "s2", "rad/s", "Nominal sliding variable s = c*e + e' of the pitch channel").depends_on(MEASURED_AND_REFERENCE),
+    Variable::real_output(vr::S3, "s3", "rad/s", "Nominal sliding variable s = c*e + e' of the yaw channel").depends_on(MEASURED_AND_REFERENCE),
+    Variable::real_output(vr::S4, "s4", "m/s", "Nominal sliding variable s = c*e + e' of the altitude channel").depends_on(MEASURED_AND_REFERENCE),
     Variable::real_output(vr::DELTA1, "delta1", "rad/s", "Actual-system sliding variable delta of the roll channel (traditional SMC: its surface on the plant)").depends_on_all_inputs(),
     Variable::real_output(vr::DELTA2, "delta2", "rad/s", "Actual-system sliding variable delta of the pitch channel (traditional SMC: its surface on the plant)").depends_on_all_inputs(),
     Variable::real_output(vr::DELTA3, "delta3", "rad/s", "Actual-system sliding variable delta of the yaw channel (traditional SMC: its surface on the plant)").depends_on_all_inputs(),
@@ -219,10 +246,10 @@ pub const VARIABLES: &[Variable] = &[
     Variable::real_parameter(vr::C2, "c2", "1/s", 50.0, "Surface slope c of s = c*e + e' and delta = c*zeta + zeta' (pitch)").range(POSITIVE, INF),
     Variable::real_parameter(vr::C3, "c3", "1/s", 50.0, "Surface slope c of s = c*e + e' and delta = c*zeta + zeta' (yaw)").range(POSITIVE, INF),
     Variable::real_parameter(vr::C4, "c4", "1/s", 50.0, "Surface slope c of s = c*e + e' and delta = c*zeta + zeta' (altitude)").range(POSITIVE, INF),
-    Variable::real_parameter(vr::K_GAIN1, "k1", "1/s", 5.0, "Proportional reaching gain k of the nominal SMC, eq. 13 (roll)").range(0.0, INF),
-    Variable::real_parameter(vr::K_GAIN2, "k2", "1/s", 5.0, "Proportional reaching gain k of the nominal SMC, eq. 13 (pitch)").range(0.0, INF),
-    Variable::real_parameter(vr::K_GAIN3, "k3", "1/s", 5.0, "Proportional reaching gain k of the nominal SMC, eq. 13 (yaw)").range(0.0, INF),
-    Variable::real_parameter(vr::K_GAIN4, "k4", "1/s", 5.0, "Proportional reaching gain k of the nominal SMC, eq. 13 (altitude)").range(0.0, INF),
+    Variable::real_parameter(vr::K_GAIN1, "k1", "1/s", 5.0, "Proportional reaching gain k of the nominal SMC, eq. 13 (roll)").range(POSITIVE, INF),
+    Variable::real_parameter(vr::K_GAIN2, "k2", "1/s", 5.0, "Proportional reaching gain k of the nominal SMC, eq. 13 (pitch)").range(POSITIVE, INF),
+    Variable::real_parameter(vr::K_GAIN3, "k3", "1/s", 5.0, "Proportional reaching gain k of the nominal SMC, eq. 13 (yaw)").range(POSITIVE, INF),
+    Variable::real_parameter(vr::K_GAIN4, "k4", "1/s", 5.0, "Proportional reaching gain k of the nominal SMC, eq. 13 (altitude)").range(POSITIVE, INF),
     Variable::real_parameter(vr::ETA1, "eta1", "rad/s2", 2.0, "Switching gain eta of the nominal SMC, eq. 13 (roll)").range(0.0, INF),
     Variable::real_parameter(vr::ETA2, "eta2", "rad/s2", 1.0, "Switching gain eta of the nominal SMC, eq. 13 (pitch)").range(0.0, INF),
     Variable::real_parameter(vr::ETA3, "eta3", "rad/s2", 1.8, "Switching gain eta of the nominal SMC, eq. 13 (yaw)").range(0.0, INF),
@@ -247,10 +274,10 @@ pub const VARIABLES: &[Variable] = &[
     Variable::real_parameter(vr::MAX_SWITCHING_SLOPE2, "max_switching_slope2", "1/s", 200.0, "Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (pitch)").range(0.0, INF),
     Variable::real_parameter(vr::MAX_SWITCHING_SLOPE3, "max_switching_slope3", "1/s", 200.0, "Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (yaw)").range(0.0, INF),
     Variable::real_parameter(vr::MAX_SWITCHING_SLOPE4, "max_switching_slope4", "1/s", 200.0, "Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (altitude)").range(0.0, INF),
-    Variable::real_parameter(vr::RHO1, "rho1", "1", 0.01, "Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (roll)").range(0.0, 0.99),
-    Variable::real_parameter(vr::RHO2, "rho2", "1", 0.05, "Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (pitch)").range(0.0, 0.99),
-    Variable::real_parameter(vr::RHO3, "rho3", "1", 0.03, "Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (yaw)").range(0.0, 0.99),
-    Variable::real_parameter(vr::RHO4, "rho4", "1", 0.07, "Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (altitude)").range(0.0, 0.99),
+    Variable::real_parameter(vr::RHO1, "rho1", "1", 0.01, "Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (roll)").range(0.0, RHO_MAX),
+    Variable::real_parameter(vr::RHO2, "rho2", "1", 0.05, "Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (pitch)").range(0.0, RHO_MAX),
+    Variable::real_parameter(vr::RHO3, "rho3", "1", 0.03, "Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (yaw)").range(0.0, RHO_MAX),
+    Variable::real_parameter(vr::RHO4, "rho4", "1", 0.07, "Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (altitude)").range(0.0, RHO_MAX),
     Variable::real_parameter(vr::OBSERVER_ERROR_BOUND1, "observer_error_bound1", "rad/s", 0.001, "Bound of the observer error |d - d_hat| for the gain scheduling (roll)").range(0.0, INF),
     Variable::real_parameter(vr::OBSERVER_ERROR_BOUND2, "observer_error_bound2", "rad/s", 0.001, "Bound of the observer error |d - d_hat| for the gain scheduling (pitch)").range(0.0, INF),
     Variable::real_parameter(vr::OBSERVER_ERROR_BOUND3, "observer_error_bound3", "rad/s", 0.001, "Bound of the observer error |d - d_hat| for the gain scheduling (yaw)").range(0.0, INF),

@@ -265,6 +265,7 @@ mod tests {
         assert_eq!(model.plant.airframe, Airframe::default());
         assert_eq!(model.plant.disturbance, DisturbanceProfile::default());
         assert_eq!(model.plant.inertia, InertiaVariation::default());
+        assert_eq!(model.plant.max_step, Plant::default().max_step);
     }
 
     #[test]
