@@ -127,8 +127,10 @@ def disturbance_figure(
                 lw=1.2,
                 label=rf"$\hat d_{index}$ {label}",
             )
-    ax1.set(title=f"Fig. {fig_no}: {title}", xlabel="time [s]", ylabel="disturbance")
-    ax2.set(title="zoom on the injection", xlabel="time [s]", ylabel="disturbance")
+    # Mismatched disturbances enter the kinematic rows: rad/s for the angles, m/s for z.
+    unit = "m/s" if index == 4 else "rad/s"
+    ax1.set(title=f"Fig. {fig_no}: {title}", xlabel="time [s]", ylabel=f"disturbance [{unit}]")
+    ax2.set(title="zoom on the injection", xlabel="time [s]", ylabel=f"disturbance [{unit}]")
     for ax in (ax1, ax2):
         ax.axvline(injection_time, color="grey", lw=0.8, ls=":")
         ax.grid(alpha=0.3)
