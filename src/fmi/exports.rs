@@ -402,6 +402,9 @@ macro_rules! getter {
         ) -> sys::fmi2Status {
             unsafe {
                 with_instance::<M>(c, $fmi, |inst| {
+                    if let Err(status) = inst.require_get($fmi) {
+                        return status;
+                    }
                     let (Some(vrs), Some(out)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
                         return null_argument(inst, $fmi, "vr or value");
                     };
@@ -432,6 +435,9 @@ pub unsafe fn get_real<M: Model>(
     const F: &str = "fmi2GetReal";
     unsafe {
         with_instance::<M>(c, F, |inst| {
+            if let Err(status) = inst.require_get(F) {
+                return status;
+            }
             let (Some(vrs), Some(out)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
                 return null_argument(inst, F, "vr or value");
             };
@@ -477,6 +483,9 @@ pub unsafe fn set_real<M: Model>(
     const F: &str = "fmi2SetReal";
     unsafe {
         with_instance::<M>(c, F, |inst| {
+            if let Err(status) = inst.require_set(F) {
+                return status;
+            }
             let (Some(vrs), Some(values)) = (slice(vr, nvr), slice(value, nvr)) else {
                 return null_argument(inst, F, "vr or value");
             };
@@ -498,6 +507,9 @@ pub unsafe fn set_integer<M: Model>(
     const F: &str = "fmi2SetInteger";
     unsafe {
         with_instance::<M>(c, F, |inst| {
+            if let Err(status) = inst.require_set(F) {
+                return status;
+            }
             let (Some(vrs), Some(values)) = (slice(vr, nvr), slice(value, nvr)) else {
                 return null_argument(inst, F, "vr or value");
             };
@@ -519,6 +531,9 @@ pub unsafe fn set_boolean<M: Model>(
     const F: &str = "fmi2SetBoolean";
     unsafe {
         with_instance::<M>(c, F, |inst| {
+            if let Err(status) = inst.require_set(F) {
+                return status;
+            }
             let (Some(vrs), Some(values)) = (slice(vr, nvr), slice(value, nvr)) else {
                 return null_argument(inst, F, "vr or value");
             };
@@ -576,6 +591,9 @@ pub unsafe fn get_fmu_state<M: Model>(
     const F: &str = "fmi2GetFMUstate";
     unsafe {
         with_instance::<M>(c, F, |inst| {
+            if let Err(status) = inst.require_state_use(F) {
+                return status;
+            }
             if state.is_null() {
                 return null_argument(inst, F, "FMUstate");
             }

@@ -651,6 +651,18 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
+    /// Refuse a `fmi2Get*` call in a phase that does not allow reading, before its
+    /// arguments are looked at (so the message names the phase).
+    pub fn require_get(&mut self, function: &str) -> Result<(), Status> {
+        self.require(function, CAN_GET)
+    }
+
+    /// Refuse a `fmi2Set*` call in a phase that does not allow writing, before its
+    /// arguments are looked at.
+    pub fn require_set(&mut self, function: &str) -> Result<(), Status> {
+        self.require(function, CAN_SET)
+    }
+
     /// Check the phase for `fmi2FreeFMUstate` and the serialization functions.
     pub fn require_state_use(&mut self, function: &str) -> Result<(), Status> {
         self.require(function, CAN_USE_STATE)

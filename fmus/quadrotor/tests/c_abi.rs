@@ -180,6 +180,15 @@ fn state_machine_refuses_illegal_calls_with_a_message() {
     assert_eq!(fmu.setup(0.0, None), ERROR);
     assert!(fmu.logged(&["fmi2SetupExperiment", "state StepComplete"]));
     assert_eq!(fmu.reset(), OK);
+    // The phase is checked before the arguments, so the message names the phase.
+    let status = unsafe {
+        library()
+            .raw()
+            .fmi2GetReal(fmu.raw(), std::ptr::null(), 2, std::ptr::null_mut())
+    };
+    assert_eq!(status, ERROR);
+    assert!(fmu.logged(&["fmi2GetReal", "not allowed in state Instantiated"]));
+    assert_eq!(fmu.reset(), OK);
     fmu.initialize();
     assert_eq!(fmu.do_step(0.0, 1e-3), OK);
     assert_eq!(fmu.terminate(), OK);
