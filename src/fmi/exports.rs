@@ -473,6 +473,32 @@ pub unsafe fn get_string<M: Model>(
     }
 }
 
+/// The common part of `fmi2SetReal`, `fmi2SetInteger` and `fmi2SetBoolean`: phase first,
+/// then the arrays, a trace when `logAll` is on, then `apply`.
+unsafe fn set_values<M: Model, C: std::fmt::Debug>(
+    c: sys::fmi2Component,
+    function: &'static str,
+    vr: *const sys::fmi2ValueReference,
+    nvr: usize,
+    value: *const C,
+    apply: impl FnOnce(&mut Instance<M>, &[u32], &[C]) -> Status,
+) -> sys::fmi2Status {
+    unsafe {
+        with_instance::<M>(c, function, |inst| {
+            if let Err(status) = inst.require_set(function) {
+                return status;
+            }
+            let (Some(vrs), Some(values)) = (slice(vr, nvr), slice(value, nvr)) else {
+                return null_argument(inst, function, "vr or value");
+            };
+            if inst.traces_calls() {
+                inst.trace(&Instance::<M>::describe_values(function, vrs, values));
+            }
+            apply(inst, vrs, values)
+        })
+    }
+}
+
 /// `fmi2SetReal`
 pub unsafe fn set_real<M: Model>(
     c: sys::fmi2Component,
@@ -480,21 +506,7 @@ pub unsafe fn set_real<M: Model>(
     nvr: usize,
     value: *const sys::fmi2Real,
 ) -> sys::fmi2Status {
-    const F: &str = "fmi2SetReal";
-    unsafe {
-        with_instance::<M>(c, F, |inst| {
-            if let Err(status) = inst.require_set(F) {
-                return status;
-            }
-            let (Some(vrs), Some(values)) = (slice(vr, nvr), slice(value, nvr)) else {
-                return null_argument(inst, F, "vr or value");
-            };
-            if inst.traces_calls() {
-                inst.trace(&Instance::<M>::describe_values(F, vrs, values));
-            }
-            inst.set_real(vrs, values)
-        })
-    }
+    unsafe { set_values::<M, _>(c, "fmi2SetReal", vr, nvr, value, Instance::set_real) }
 }
 
 /// `fmi2SetInteger`
@@ -504,21 +516,7 @@ pub unsafe fn set_integer<M: Model>(
     nvr: usize,
     value: *const sys::fmi2Integer,
 ) -> sys::fmi2Status {
-    const F: &str = "fmi2SetInteger";
-    unsafe {
-        with_instance::<M>(c, F, |inst| {
-            if let Err(status) = inst.require_set(F) {
-                return status;
-            }
-            let (Some(vrs), Some(values)) = (slice(vr, nvr), slice(value, nvr)) else {
-                return null_argument(inst, F, "vr or value");
-            };
-            if inst.traces_calls() {
-                inst.trace(&Instance::<M>::describe_values(F, vrs, values));
-            }
-            inst.set_integer(vrs, values)
-        })
-    }
+    unsafe { set_values::<M, _>(c, "fmi2SetInteger", vr, nvr, value, Instance::set_integer) }
 }
 
 /// `fmi2SetBoolean`
@@ -528,19 +526,9 @@ pub unsafe fn set_boolean<M: Model>(
     nvr: usize,
     value: *const sys::fmi2Boolean,
 ) -> sys::fmi2Status {
-    const F: &str = "fmi2SetBoolean";
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            if let Err(status) = inst.require_set(F) {
-                return status;
-            }
-            let (Some(vrs), Some(values)) = (slice(vr, nvr), slice(value, nvr)) else {
-                return null_argument(inst, F, "vr or value");
-            };
-            let values: Vec<bool> = values.iter().map(|&v| v != 0).collect();
-            if inst.traces_calls() {
-                inst.trace(&Instance::<M>::describe_values(F, vrs, &values));
-            }
+        set_values::<M, _>(c, "fmi2SetBoolean", vr, nvr, value, |inst, vrs, raw| {
+            let values: Vec<bool> = raw.iter().map(|&v| v != 0).collect();
             inst.set_boolean(vrs, &values)
         })
     }
