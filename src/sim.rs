@@ -118,7 +118,7 @@ pub fn simulate(scenario: &Scenario) -> Result<Vec<Record>, ControlError> {
         if !x.iter().all(|v| v.is_finite()) {
             return Err(ControlError::NonFinite("plant state"));
         }
-        controller.advance(t, scenario.step)?;
+        controller.advance(t, scenario.step, output.u)?;
     }
     Ok(records)
 }

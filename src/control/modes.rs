@@ -26,3 +26,21 @@ crate::fmi_enumeration! {
         BoundaryLayer = 1 as "boundary_layer",
     }
 }
+
+crate::fmi_enumeration! {
+    /// When the controller's output takes in the measurement (the `output_timing`
+    /// parameter).
+    pub enum OutputTiming {
+        /// The output of a communication point is computed at the end of the step that
+        /// leads to it, from the sample taken in at the step's start, predicted over the
+        /// step with the command that was applied: the outputs do not depend on the inputs
+        /// set since (no direct feedthrough), so every master order (Gauss-Seidel, Jacobi)
+        /// gives the same loop, and the controller always knows what was applied.
+        Predicted = 0 as "predicted",
+        /// The output depends directly on the inputs set at the same communication point
+        /// (direct feedthrough): no delay in a Gauss-Seidel master that sets the
+        /// measurement before it reads the command; a Jacobi master applies a command
+        /// computed from the previous sample. The paper's preset.
+        Feedthrough = 1 as "feedthrough",
+    }
+}

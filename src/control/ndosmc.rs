@@ -6,21 +6,29 @@
 //!
 //! The controller sees the plant only at communication points; the master holds its output
 //! over each step. [`NdoSmc::set_measurement`] only stores a sample. The sample is
-//! *consumed* by the next [`NdoSmc::output`] or [`NdoSmc::advance`], and only if it differs
-//! bitwise from the last consumed sample, so a master re-setting the same values does not
-//! make a new sample. A consumed sample is stamped with the controller time at consumption.
+//! *consumed* by [`NdoSmc::observe`] (which [`NdoSmc::advance`] calls first), and only if it
+//! differs bitwise from the last consumed sample, so a master re-setting the same values
+//! does not make a new sample. A consumed sample is stamped with the controller time at
+//! consumption.
 //!
-//! Gauss-Seidel masters set `y(t_k)` and then read `U(t_k)`: the sample is fresh (age 0).
-//! Jacobi masters (libcosim, ECOS, fmpy.ssp) read `U(t_k)` before setting `y(t_k)`, so the
-//! latest sample is `y(t_{k-1})` (age `T`). A sample older than the current time is
-//! predicted forward by its age (at most one step) before the law is evaluated: each
-//! channel is a double integrator over a step, driven by the nominal drift, the input that
-//! was actually held (the last output returned at the start of the step, i.e. what the
-//! master applied), the measured acceleration residual of the previous interval (mass and
-//! inertia mismatch) and, in the kinematic row, `d_hat`.
+//! [`NdoSmc::control`] computes the law at the current time from the latest consumed
+//! sample and changes nothing: reading an output any number of times, or not at all, gives
+//! the same loop. What is applied over a step is told to [`NdoSmc::advance`], which keeps a
+//! short history of it. A sample older than the current time (by the last step, plus the
+//! known `measurement_delay`) is predicted forward over its age with that history: each
+//! channel is a double integrator over an interval, driven by the nominal drift, the command
+//! applied over the interval and, in the kinematic row, `d_hat`. The prediction uses only
+//! commands that were applied (bounded by the actuator stage) and never a residual fed back
+//! from the law, so it cannot close a loop of its own; a sample the history does not cover,
+//! or one that no new sample followed for more than a step, is used as it is.
+//!
+//! With [`OutputTiming::Predicted`] (the default) the FMU takes in the measurement only in
+//! `fmi2DoStep`, so its output at `t_k+1` comes from the sample of `t_k` predicted over the
+//! step: the same in every master order. With [`OutputTiming::Feedthrough`] the output
+//! reads the latest measurement directly (see [`NdoSmc::output`]).
 
 use super::ControlError;
-use super::modes::{Mode, SwitchingLaw};
+use super::modes::{Mode, OutputTiming, SwitchingLaw};
 use super::nominal::NominalModel;
 use super::observer::{DisturbanceObserver, ObserverPoint};
 use super::reference::{Reference, ReferenceSample};
@@ -52,10 +60,10 @@ enum Target<'a> {
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
 /// Format version written first by [`NdoSmc::save`].
-const SERIAL_VERSION: f64 = 1.0;
+const SERIAL_VERSION: f64 = 2.0;
 
 /// Number of `f64`s [`NdoSmc::save`] appends (fixed for a format version).
-pub const SERIALIZED_LEN: usize = 142;
+pub const SERIALIZED_LEN: usize = 520;
 
 /// Every parameter of the controller; per-channel arrays are ordered roll, pitch, yaw,
 /// altitude.
@@ -95,6 +103,11 @@ pub struct ControllerConfig {
     /// Track the external reference set by [`NdoSmc::set_external_reference`] instead of
     /// the paper's.
     pub use_external_reference: bool,
+    /// When the output takes in the measurement (see the module documentation).
+    pub output_timing: OutputTiming,
+    /// The measurement's known age when it is set (the plant's sensor latency), over which
+    /// the sample is predicted too (s); 0 when unknown. Never needed for stability.
+    pub measurement_delay: f64,
 }
 
 impl Default for ControllerConfig {
@@ -122,6 +135,8 @@ impl Default for ControllerConfig {
             airframe: Airframe::default(),
             predict_stale_samples: true,
             use_external_reference: false,
+            output_timing: OutputTiming::Predicted,
+            measurement_delay: 0.0,
         }
     }
 }
@@ -146,6 +161,9 @@ impl ControllerConfig {
                 observer_error: [0.05; 4],
                 ..Self::default().bounds
             },
+            // The paper's loop is continuous: the closest sampled one reads the measurement
+            // of the same instant.
+            output_timing: OutputTiming::Feedthrough,
             ..Self::default()
         }
     }
@@ -188,6 +206,11 @@ impl ControllerConfig {
                 "sampled_gain_limit (finite, >= 0)",
             ));
         }
+        if !(self.measurement_delay.is_finite() && self.measurement_delay >= 0.0) {
+            return Err(ControlError::InvalidConfig(
+                "measurement_delay (finite, >= 0)",
+            ));
+        }
         GainSchedule::new(&self.airframe, &self.bounds).map(|_| ())
     }
 }
@@ -214,6 +237,55 @@ pub struct ControlOutput {
     pub sample_age: f64,
 }
 
+/// How many applied commands [`NdoSmc`] remembers for its prediction: with the largest
+/// declared `measurement_delay` (0.1 s) a 2 ms step is still covered; a sample older than
+/// the history is used as it is.
+pub const APPLIED_HISTORY: usize = 64;
+
+/// A command applied over `[start, end]`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AppliedInterval {
+    /// Start of the interval (s).
+    pub start: f64,
+    /// End of the interval (s).
+    pub end: f64,
+    /// The generalised command `U1..U4` held over it.
+    pub u: [f64; 4],
+}
+
+/// The last [`APPLIED_HISTORY`] applied commands, oldest first.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AppliedHistory {
+    intervals: [AppliedInterval; APPLIED_HISTORY],
+    len: usize,
+}
+
+impl Default for AppliedHistory {
+    fn default() -> Self {
+        Self {
+            intervals: [AppliedInterval::default(); APPLIED_HISTORY],
+            len: 0,
+        }
+    }
+}
+
+impl AppliedHistory {
+    /// Appends `interval`, forgetting the oldest one when full.
+    pub fn push(&mut self, interval: AppliedInterval) {
+        if self.len == APPLIED_HISTORY {
+            self.intervals.copy_within(1.., 0);
+            self.len -= 1;
+        }
+        self.intervals[self.len] = interval;
+        self.len += 1;
+    }
+
+    /// The remembered intervals, oldest first.
+    pub fn intervals(&self) -> &[AppliedInterval] {
+        &self.intervals[..self.len]
+    }
+}
+
 /// The NDOSMC controller as a co-simulation slave (see the module documentation).
 ///
 /// It is `Clone` (an FMU saves and restores its state by cloning) and serializes to a flat
@@ -229,9 +301,8 @@ pub struct NdoSmc {
     measurement: State,
     external_reference: Reference,
     held_u: [f64; 4],
-    accel_residual: [f64; 4],
     last_step: f64,
-    output_this_step: Option<[f64; 4]>,
+    applied: AppliedHistory,
 }
 
 impl NdoSmc {
@@ -254,9 +325,8 @@ impl NdoSmc {
                 sample: ReferenceSample::default(),
             },
             held_u: [0.0; 4],
-            accel_residual: [0.0; 4],
             last_step: 0.0,
-            output_this_step: None,
+            applied: AppliedHistory::default(),
         })
     }
 
@@ -284,12 +354,11 @@ impl NdoSmc {
         self.nominal = NominalModel::new(self.config.airframe, *measured);
         self.observer = DisturbanceObserver::new(self.config.h, self.time, measured);
         self.held_u = [0.0, 0.0, 0.0, self.config.airframe.hover_thrust()];
-        self.accel_residual = [0.0; 4];
         self.last_step = 0.0;
-        self.output_this_step = None;
+        self.applied = AppliedHistory::default();
     }
 
-    /// Stores the latest measured plant state (consumed lazily, see the module docs).
+    /// Stores the latest measured plant state (consumed by [`Self::observe`]).
     pub fn set_measurement(&mut self, measured: &State) {
         self.measurement = *measured;
     }
@@ -308,46 +377,85 @@ impl NdoSmc {
         }
     }
 
-    /// The output for the controller's current time `t`, from the latest sample.
-    pub fn output(&mut self, t: f64) -> Result<ControlOutput, ControlError> {
+    /// Takes in the latest measurement if it is a new sample: the observer's update (or,
+    /// before the first step, a restart from it).
+    pub fn observe(&mut self) -> Result<(), ControlError> {
+        if !self.observer.is_new(&self.measurement) {
+            return Ok(());
+        }
+        if !self.measurement.iter().all(|v| v.is_finite()) {
+            return Err(ControlError::NonFinite("measurement"));
+        }
+        let measured = self.measurement;
+        if self.advanced {
+            self.observer.consume(self.time, &measured);
+        } else {
+            self.restart_from(&measured);
+        }
+        Ok(())
+    }
+
+    /// The law at the controller's current time from the latest consumed sample. Changes
+    /// nothing.
+    pub fn control(&self) -> Result<ControlOutput, ControlError> {
+        self.compute_output()
+    }
+
+    /// Whether [`Self::output`] takes in the measurement as last set: with
+    /// [`OutputTiming::Feedthrough`], and before the first step in either timing.
+    pub fn output_reads_measurement(&self) -> bool {
+        self.config.output_timing == OutputTiming::Feedthrough || !self.advanced
+    }
+
+    /// The output for `t` (the current time): from the measurement as last set when
+    /// [`Self::output_reads_measurement`] (taken in on a copy), else from the sample taken
+    /// in at the last step. Changes nothing.
+    pub fn output(&self, t: f64) -> Result<ControlOutput, ControlError> {
         self.check_time(t)?;
-        self.consume_measurement()?;
-        let output = self.compute_output()?;
-        self.output_this_step = Some(output.u);
-        Ok(output)
+        let take_in = self.output_reads_measurement() && self.observer.is_new(&self.measurement);
+        // The law is evaluated at the master's time, as the step will be (the two may
+        // differ by rounding within the tolerance).
+        if take_in || t.to_bits() != self.time.to_bits() {
+            let mut view = self.clone();
+            view.time = t;
+            if take_in {
+                view.observe()?;
+            }
+            view.compute_output()
+        } else {
+            self.compute_output()
+        }
     }
 
-    /// Replace the control of the current step by what is actually applied (an actuator
-    /// stage's saturated command): the observer's prediction and the next step's held input
-    /// then use it, so nothing winds up on a command the rotors could not give.
-    pub fn set_applied(&mut self, u: [f64; 4]) {
-        self.output_this_step = Some(u);
-    }
-
-    /// Whether the control of the current step was computed (by [`NdoSmc::output`]).
-    pub fn has_output_this_step(&self) -> bool {
-        self.output_this_step.is_some()
-    }
-
-    /// Advances from `t` (the current time) over `h`: consumes a new sample, records the
-    /// input held over the step and integrates the nominal closed loop to `t + h`. On error
-    /// the state is unchanged except for a consumed sample.
-    pub fn advance(&mut self, t: f64, h: f64) -> Result<(), ControlError> {
+    /// Advances from `t` (the current time) over `h` with `applied` held over the step
+    /// (what the actuator stage gave, within the rotors' limits): takes in a new sample
+    /// (before the first step it restarts from it), records the command for the
+    /// prediction and the next step, and integrates the nominal closed loop to `t + h`. On
+    /// error the state is unchanged except for a consumed sample.
+    pub fn advance(&mut self, t: f64, h: f64, applied: [f64; 4]) -> Result<(), ControlError> {
         self.check_time(t)?;
         if !(h.is_finite() && h > 0.0) {
             return Err(ControlError::InvalidStep(h));
         }
-        self.consume_measurement()?;
-        let applied = match self.output_this_step {
-            Some(u) => u,
-            None => self.compute_output()?.u,
-        };
+        if !applied.iter().all(|u| u.is_finite()) {
+            return Err(ControlError::NonFinite("applied command"));
+        }
+        let time = self.time;
+        self.time = t;
+        if let Err(e) = self.observe() {
+            self.time = time;
+            return Err(e);
+        }
         let reference = self.reference();
         let gains = self.config.tracking_gains();
         self.nominal.advance(self.time, h, &reference, &gains)?;
         self.held_u = applied;
         self.last_step = h;
-        self.output_this_step = None;
+        self.applied.push(AppliedInterval {
+            start: self.time,
+            end: self.time + h,
+            u: applied,
+        });
         self.time += h;
         self.advanced = true;
         Ok(())
@@ -378,9 +486,14 @@ impl NdoSmc {
         self.held_u
     }
 
-    fn check_time(&mut self, t: f64) -> Result<(), ControlError> {
+    /// The applied commands remembered for the prediction.
+    pub fn applied_history(&self) -> &AppliedHistory {
+        &self.applied
+    }
+
+    /// Whether `t` is the controller's time (within [`TIME_TOLERANCE`]).
+    fn check_time(&self, t: f64) -> Result<(), ControlError> {
         if t.is_finite() && (t - self.time).abs() <= TIME_TOLERANCE * (1.0 + self.time.abs()) {
-            self.time = t;
             Ok(())
         } else {
             Err(ControlError::TimeMismatch {
@@ -398,50 +511,6 @@ impl NdoSmc {
         }
     }
 
-    fn consume_measurement(&mut self) -> Result<(), ControlError> {
-        if !self.observer.is_new(&self.measurement) {
-            return Ok(());
-        }
-        if !self.measurement.iter().all(|v| v.is_finite()) {
-            return Err(ControlError::NonFinite("measurement"));
-        }
-        let measured = self.measurement;
-        if self.advanced {
-            self.observer.consume(self.time, &measured);
-            self.accel_residual = self.measured_accel_residual();
-        } else {
-            self.restart_from(&measured);
-        }
-        Ok(())
-    }
-
-    /// Per channel, the measured mean rate acceleration over the interval between the two
-    /// latest samples minus what the nominal model predicts with the input held over it
-    /// (evaluated at the interval's mid state). It is the matched part the nominal model
-    /// misses — mostly the mass and inertia variation — and corrects the prediction of a
-    /// stale sample. The input held over the interval is the current `held_u` as long as
-    /// the interval is the last step, which is when a prediction is made.
-    fn measured_accel_residual(&self) -> [f64; 4] {
-        let Some(anchor) = self.observer.anchor else {
-            return [0.0; 4];
-        };
-        let latest = &self.observer.latest;
-        let interval = latest.time - anchor.time;
-        if interval.is_nan() || interval <= 0.0 {
-            return [0.0; 4];
-        }
-        let mid = (anchor.sample + latest.sample) * 0.5;
-        let airframe = &self.config.airframe;
-        let (drift, gain) = (airframe.drift(&mid), airframe.input_gain(&mid));
-        let (before, after) = (as_array(&anchor.sample), as_array(&latest.sample));
-        std::array::from_fn(|i| {
-            let r = rate_index(i);
-            let residual =
-                (after[r] - before[r]) / interval - (drift[i] + gain[i] * self.held_u[i]);
-            if residual.is_finite() { residual } else { 0.0 }
-        })
-    }
-
     fn estimate_in_use(&self) -> [f64; 4] {
         match self.config.mode {
             Mode::Ndosmc => self.observer.estimate(),
@@ -449,33 +518,58 @@ impl NdoSmc {
         }
     }
 
-    /// The latest sample, predicted forward to the current time when it is older.
+    /// The latest sample, predicted forward to the current time when it is older (see the
+    /// module documentation), and its age.
     ///
-    /// Only a sample exactly one step old is predicted (the Jacobi case): the last step is
-    /// the only interval over which the held input is known. A sample older than that
-    /// (a master feeding the same values again and again, e.g. an open-loop input table) is
-    /// used as it is: extrapolating it with the control that reacts to the extrapolation
-    /// would close a loop through the prediction alone.
+    /// Only the sample taken in at the latest step (or at this time) is predicted: a
+    /// sample that no new one followed (a master feeding the same values again and again,
+    /// e.g. an open-loop input table) is used as it is, since extrapolating it with the
+    /// control that reacts to the extrapolation would close a loop through the prediction
+    /// alone.
     fn plant_state_now(&self, d_hat: &[f64; 4]) -> (State, f64) {
         let latest = &self.observer.latest;
-        let age = (self.time - latest.time).max(0.0);
-        let one_step_old = age > 0.0 && age <= self.last_step * (1.0 + 1e-9);
-        if !(self.config.predict_stale_samples && one_step_old) {
+        let taken = latest.time - self.config.measurement_delay;
+        let age = (self.time - taken).max(0.0);
+        let tolerance = TIME_TOLERANCE * (1.0 + self.time.abs());
+        let fresh = self.time - latest.time <= self.last_step + tolerance;
+        if !(self.config.predict_stale_samples && fresh) || age <= tolerance {
             return (latest.sample, age);
         }
-        let horizon = age;
-        // Nominal dynamics with the held input: exact for a double integrator, which is
-        // what each channel is over one step.
+        // The intervals that cover [taken, now], oldest first; a gap means the history
+        // does not know what was applied.
+        let intervals = self.applied.intervals();
+        let first = intervals.partition_point(|i| i.end <= taken + tolerance);
+        let covered = intervals
+            .get(first)
+            .is_some_and(|i| i.start <= taken + tolerance)
+            && intervals
+                .last()
+                .is_some_and(|i| (i.end - self.time).abs() <= tolerance);
+        if !covered {
+            return (latest.sample, age);
+        }
         let airframe = &self.config.airframe;
-        let drift = airframe.drift(&latest.sample);
-        let gain = airframe.input_gain(&latest.sample);
-        let sample = as_array(&latest.sample);
-        let mut x = *sample;
-        for i in 0..N_CHANNELS {
-            let (p, r) = (position_index(i), rate_index(i));
-            let accel = drift[i] + gain[i] * self.held_u[i] + self.accel_residual[i];
-            x[p] += horizon * (sample[r] + d_hat[i]) + 0.5 * horizon * horizon * accel;
-            x[r] += horizon * accel;
+        let mut x = *as_array(&latest.sample);
+        let mut from = taken;
+        for interval in &intervals[first..] {
+            let horizon = interval.end - from.max(interval.start);
+            from = interval.end;
+            if horizon <= 0.0 {
+                continue;
+            }
+            // Nominal dynamics with the applied input: exact for a double integrator,
+            // which is what each channel is over one interval.
+            let state = from_array(x);
+            let (drift, gain) = (airframe.drift(&state), airframe.input_gain(&state));
+            for i in 0..N_CHANNELS {
+                let (p, r) = (position_index(i), rate_index(i));
+                let accel = drift[i] + gain[i] * interval.u[i];
+                x[p] += horizon * (x[r] + d_hat[i]) + 0.5 * horizon * horizon * accel;
+                x[r] += horizon * accel;
+            }
+        }
+        if !x.iter().all(|v| v.is_finite()) {
+            return (latest.sample, age);
         }
         (from_array(x), age)
     }
@@ -621,13 +715,17 @@ impl NdoSmc {
             &reference.rate,
             &reference.accel,
             &self.held_u,
-            &self.accel_residual,
         ] {
             w.values(part);
         }
         w.value(self.last_step);
-        w.flag(self.output_this_step.is_some());
-        w.values(&self.output_this_step.unwrap_or_default());
+        // The whole history (unused entries as zeros), so the length is fixed.
+        w.value(self.applied.len as f64);
+        for interval in &self.applied.intervals {
+            w.value(interval.start);
+            w.value(interval.end);
+            w.values(&interval.u);
+        }
     }
 
     /// Rebuilds a controller from the whole of `data` as written by [`Self::save`].
@@ -664,11 +762,19 @@ impl NdoSmc {
         };
         controller.external_reference = Reference::External { time, sample };
         controller.held_u = r.array()?;
-        controller.accel_residual = r.array()?;
         controller.last_step = r.value()?;
-        let has_output = r.flag()?;
-        let output: [f64; 4] = r.array()?;
-        controller.output_this_step = has_output.then_some(output);
+        let len = usize::try_from(r.index()?)
+            .ok()
+            .filter(|&n| n <= APPLIED_HISTORY)
+            .ok_or(ControlError::CorruptState("applied history length"))?;
+        controller.applied.len = len;
+        for interval in &mut controller.applied.intervals {
+            *interval = AppliedInterval {
+                start: r.value()?,
+                end: r.value()?,
+                u: r.array()?,
+            };
+        }
         if r.remaining() != 0 {
             return Err(ControlError::CorruptState("trailing data"));
         }
@@ -709,6 +815,8 @@ fn write_config(w: &mut Writer<'_>, c: &ControllerConfig) {
     w.values(&[a.m, a.g, a.jr, a.ixx, a.iyy, a.izz, a.l, a.omega_r]);
     w.flag(c.predict_stale_samples);
     w.flag(c.use_external_reference);
+    w.value(f64::from(c.output_timing.value()));
+    w.value(c.measurement_delay);
 }
 
 fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
@@ -751,6 +859,9 @@ fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
         },
         predict_stale_samples: r.flag()?,
         use_external_reference: r.flag()?,
+        output_timing: OutputTiming::from_value(r.index()?)
+            .ok_or(ControlError::CorruptState("output timing"))?,
+        measurement_delay: r.value()?,
     })
 }
 
@@ -778,8 +889,18 @@ mod tests {
             c.set_measurement(x);
             let u = c.output(t).unwrap().u;
             *x = plant.advance(x, t, step, &u, &[0.0; 4]);
-            c.advance(t, step).unwrap();
+            c.advance(t, step, u).unwrap();
         }
+    }
+
+    fn with_timing(output_timing: OutputTiming) -> NdoSmc {
+        let mut c = NdoSmc::new(ControllerConfig {
+            output_timing,
+            ..ControllerConfig::default()
+        })
+        .unwrap();
+        c.initialize(0.0, &State::zeros()).unwrap();
+        c
     }
 
     #[test]
@@ -788,39 +909,109 @@ mod tests {
         let mut c = started();
         let mut x = State::zeros();
         run(&mut c, &plant, &mut x, 10, 1e-3);
-        let t = c.time();
         c.set_measurement(&x);
-        let first = c.output(t).unwrap();
+        c.observe().unwrap();
         let observer = *c.observer();
         c.set_measurement(&x);
-        let second = c.output(t).unwrap();
-        assert_eq!(first, second);
+        c.observe().unwrap();
         assert_eq!(observer, *c.observer());
-        // One step later the same values are still the old sample, one step old.
-        c.advance(t, 1e-3).unwrap();
+        // One step later the same values are still the old sample.
+        let t = c.time();
+        let u = c.output(t).unwrap().u;
+        c.advance(t, 1e-3, u).unwrap();
         c.set_measurement(&x);
-        let stale = c.output(t + 1e-3).unwrap();
-        assert!((stale.sample_age - 1e-3).abs() < 1e-15);
+        c.advance(t + 1e-3, 1e-3, u).unwrap();
         assert_eq!(c.observer().latest.time, t);
     }
 
     #[test]
-    fn the_held_input_is_the_last_output_read_in_the_step() {
+    fn reading_the_output_changes_nothing() {
+        // The same controller read every step, every fourth step or never runs the same
+        // loop: the output is a function of the state and the inputs.
+        for timing in OutputTiming::ALL {
+            let plant = Plant::default();
+            let mut loops = Vec::new();
+            for read_every in [1, 4, usize::MAX] {
+                let mut c = with_timing(*timing);
+                let mut x = State::zeros();
+                for k in 0..200 {
+                    let t = c.time();
+                    c.set_measurement(&x);
+                    let before = c.clone();
+                    if k % read_every == 0 {
+                        let first = c.output(t).unwrap();
+                        assert_eq!(c.output(t).unwrap(), first);
+                        assert_eq!(c, before);
+                    }
+                    let u = c.output(t).unwrap().u;
+                    x = plant.advance(&x, t, 1e-3, &u, &[0.0; 4]);
+                    c.advance(t, 1e-3, u).unwrap();
+                }
+                loops.push(x);
+            }
+            assert_eq!(loops[0], loops[1], "{timing:?}");
+            assert_eq!(loops[0], loops[2], "{timing:?}");
+        }
+    }
+
+    #[test]
+    fn predicted_outputs_do_not_depend_on_the_inputs_set_since_the_step() {
         let plant = Plant::default();
         let mut c = started();
         let mut x = State::zeros();
-        run(&mut c, &plant, &mut x, 5, 1e-3);
-        // Jacobi order: read first, then set the new sample, then step.
+        run(&mut c, &plant, &mut x, 20, 1e-3);
         let t = c.time();
-        let read = c.output(t).unwrap().u;
-        x[1] += 0.01;
+        let before = c.output(t).unwrap();
+        let mut other = x;
+        other[0] += 0.1;
+        c.set_measurement(&other);
+        assert_eq!(c.output(t).unwrap(), before);
+        // With feedthrough the same change shows at once.
+        let mut f = with_timing(OutputTiming::Feedthrough);
+        let mut y = State::zeros();
+        run(&mut f, &plant, &mut y, 20, 1e-3);
+        let t = f.time();
+        f.set_measurement(&y);
+        let fresh = f.output(t).unwrap();
+        y[0] += 0.1;
+        f.set_measurement(&y);
+        assert_ne!(f.output(t).unwrap().u, fresh.u);
+    }
+
+    #[test]
+    fn a_sample_one_step_old_is_predicted_with_the_applied_command() {
+        // On a plant that is exactly the nominal model (no disturbance, no inertia
+        // variation), the one-step prediction with the applied command is the plant's
+        // double integrator: the predicted state equals the true one to the integrator's
+        // error.
+        let plant = Plant {
+            disturbance: crate::physics::DisturbanceProfile {
+                enabled: false,
+                ..Default::default()
+            },
+            inertia: crate::physics::InertiaVariation {
+                enabled: false,
+                ..Default::default()
+            },
+            ..Plant::default()
+        };
+        let mut c = started();
+        let mut x = hover_state();
         c.set_measurement(&x);
-        c.advance(t, 1e-3).unwrap();
-        assert_eq!(c.held_input(), read);
-        // Without a read the controller computes the input itself.
+        run(&mut c, &plant, &mut x, 50, 1e-3);
         let t = c.time();
-        c.advance(t, 1e-3).unwrap();
-        assert!(c.held_input().iter().all(|u| u.is_finite()));
+        let held = c.held_input();
+        let out = c.output(t).unwrap();
+        assert!((out.sample_age - 1e-3).abs() < 1e-12);
+        let predicted = c.plant_state_now(&[0.0; 4]).0;
+        let truth = x;
+        for k in 0..8 {
+            assert!(
+                (predicted[k] - truth[k]).abs() < 1e-6,
+                "state {k}: {predicted} vs {truth}"
+            );
+        }
+        assert_eq!(c.applied_history().intervals().last().unwrap().u, held);
     }
 
     #[test]
@@ -839,11 +1030,13 @@ mod tests {
             // then at every step the same inputs are set, the step taken, the outputs read.
             c.initialize(0.0, &State::zeros()).unwrap();
             let mut first = None;
+            let mut u = c.output(0.0).unwrap().u;
             for k in 0..10_000 {
                 let t = k as f64 * 1e-3;
                 c.set_measurement(&held);
-                c.advance(t, 1e-3).unwrap();
+                c.advance(t, 1e-3, u).unwrap();
                 let out = c.output(t + 1e-3).unwrap();
+                u = out.u;
                 assert!(
                     out.u.iter().all(|u| u.is_finite()),
                     "{mode:?} at {t}: {:?}",
@@ -889,8 +1082,9 @@ mod tests {
             assert_eq!(restored, c);
             let mut clone = c.clone();
             for other in [&mut restored, &mut clone] {
-                assert_eq!(other.output(t).unwrap(), c.clone().output(t).unwrap());
-                other.advance(t, 1e-3).unwrap();
+                assert_eq!(other.output(t).unwrap(), c.output(t).unwrap());
+                let u = other.output(t).unwrap().u;
+                other.advance(t, 1e-3, u).unwrap();
             }
             assert_eq!(restored, clone);
             assert!(NdoSmc::load(&buffer[..buffer.len() - 1]).is_err());
@@ -904,7 +1098,7 @@ mod tests {
 
     #[test]
     fn bad_inputs_are_errors_not_panics() {
-        let mut c = started();
+        let mut c = with_timing(OutputTiming::Feedthrough);
         assert!(matches!(
             c.output(0.5),
             Err(ControlError::TimeMismatch { .. })
@@ -913,20 +1107,29 @@ mod tests {
             c.output(f64::NAN),
             Err(ControlError::TimeMismatch { .. })
         ));
+        let hover = [0.0, 0.0, 0.0, c.config().airframe.hover_thrust()];
         assert!(matches!(
-            c.advance(0.0, 0.0),
+            c.advance(0.0, 0.0, hover),
             Err(ControlError::InvalidStep(_))
         ));
         assert!(matches!(
-            c.advance(0.0, f64::INFINITY),
+            c.advance(0.0, f64::INFINITY, hover),
             Err(ControlError::InvalidStep(_))
         ));
-        c.advance(0.0, 1e-3).unwrap();
+        assert!(matches!(
+            c.advance(0.0, 1e-3, [f64::NAN; 4]),
+            Err(ControlError::NonFinite("applied command"))
+        ));
+        c.advance(0.0, 1e-3, hover).unwrap();
         let mut nan = State::zeros();
         nan[3] = f64::NAN;
         c.set_measurement(&nan);
         assert!(matches!(
             c.output(1e-3),
+            Err(ControlError::NonFinite("measurement"))
+        ));
+        assert!(matches!(
+            c.advance(1e-3, 1e-3, hover),
             Err(ControlError::NonFinite("measurement"))
         ));
         let mut flipped = State::zeros();
@@ -963,13 +1166,14 @@ mod tests {
                 })
                 .unwrap();
                 c.initialize(0.0, &State::zeros()).unwrap();
-                let _ = c.advance(0.0, 1e-3);
+                let hover = [0.0, 0.0, 0.0, c.config().airframe.hover_thrust()];
+                let _ = c.advance(0.0, 1e-3, hover);
                 let x = State::from_fn(|i, _| if (i + n) % 3 == 0 { *v } else { -0.5 * v });
                 c.set_measurement(&x);
+                let _ = c.advance(c.time(), 1e-3, hover);
                 if let Ok(out) = c.output(c.time()) {
                     assert!(out.u.iter().all(|u| u.is_finite()));
                 }
-                let _ = c.advance(c.time(), 1e-3);
             }
         }
     }

@@ -45,8 +45,9 @@ def test_every_variant_ran_and_the_ports_agree_with_the_rust_fmus(
     assert report.agreement["a0_vs_a"] == 0.0  # the two call paths are the same loop
     assert report.agreement["c_vs_a"] < 1e-9
     assert report.agreement["d_vs_a"] < 1e-9
-    # libcosim is a Jacobi master: same model, the controller one sample late
-    assert 0 < report.agreement["b_vs_a_jacobi"] < 0.05
+    # libcosim is a Jacobi master; with the default output_timing = predicted the controller
+    # takes in the measurement only in its step, so the loop is the same in every order
+    assert report.agreement["b_vs_a_jacobi"] < 1e-12
 
 
 def test_profile_memory_and_state_figures(report: bench.BenchReport) -> None:
@@ -91,11 +92,22 @@ PORT_CASES: dict[str, tuple[dict[str, Any], dict[str, Any], str]] = {
         {"mode": "gain_scheduled_smc", "switching": "sign"},
         "gauss-seidel",
     ),
-    "Jacobi, stale samples predicted": ({}, {}, "jacobi"),
-    "Jacobi, no prediction": ({}, {"predict_stale_samples": False}, "jacobi"),
-    "Jacobi, traditional SMC, sgn": (
+    "no prediction": ({}, {"predict_stale_samples": False}, "gauss-seidel"),
+    "known measurement delay": ({}, {"measurement_delay": 3e-4}, "gauss-seidel"),
+    "feedthrough": ({}, {"output_timing": "feedthrough"}, "gauss-seidel"),
+    "feedthrough, Jacobi, stale samples predicted": (
         {},
-        {"mode": "traditional_smc", "switching": "sign"},
+        {"output_timing": "feedthrough"},
+        "jacobi",
+    ),
+    "feedthrough, Jacobi, no prediction": (
+        {},
+        {"output_timing": "feedthrough", "predict_stale_samples": False},
+        "jacobi",
+    ),
+    "feedthrough, Jacobi, traditional SMC, sgn": (
+        {},
+        {"output_timing": "feedthrough", "mode": "traditional_smc", "switching": "sign"},
         "jacobi",
     ),
     "matched disturbances": (MATCHED, MATCHED_BOUND, "gauss-seidel"),

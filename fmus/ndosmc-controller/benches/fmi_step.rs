@@ -46,8 +46,8 @@ fn steps(c: &mut Criterion) {
     group.bench_function("control NdoSmc", |b| {
         b.iter(|| {
             controller.set_measurement(&State::from(measurement(t)));
-            black_box(controller.output(t).expect("output"));
-            controller.advance(t, H).expect("advance");
+            let u = black_box(controller.output(t).expect("output")).u;
+            controller.advance(t, H, u).expect("advance");
             t += H;
         })
     });

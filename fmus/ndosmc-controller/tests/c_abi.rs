@@ -224,3 +224,60 @@ fn the_library_exports_the_interfaces_its_declaration_names() {
         ControllerFmu::INFO.model_exchange,
     );
 }
+
+/// A synthetic measurement sequence fed to the controller, with the outputs read only at
+/// the steps where `read` says so, before the new measurement is set (as fmpy's
+/// `simulate_fmu` records after each step, and as a Jacobi master reads); returns the last
+/// output, which depends on every command the controller believes it applied.
+fn run_reading(read: impl Fn(usize) -> bool, timing: i32) -> Vec<f64> {
+    let fmu = library().instantiate("reads");
+    assert_eq!(fmu.set_integer(&[vr::output_timing], &[timing]), OK);
+    fmu.initialize();
+    for k in 0..40 {
+        let t = k as f64 * 1e-3;
+        if read(k) {
+            let first = fmu.get_real(&CONTROL);
+            assert_eq!(fmu.get_real(&CONTROL), first, "a second read differs");
+        }
+        let r = paper_reference(t - 0.01);
+        let x = [
+            r.value[0], r.rate[0], r.value[1], r.rate[1], 0.0, 0.0, 1.9, 0.1,
+        ];
+        measure(&fmu, x);
+        assert_eq!(
+            fmu.do_step(t, 1e-3),
+            OK,
+            "{:?}",
+            harness::messages(&fmu.name)
+        );
+    }
+    fmu.get_real(&CONTROL)
+}
+
+#[test]
+fn the_loop_does_not_depend_on_whether_or_how_often_outputs_are_read() {
+    // Issue 9: U4 at t = 0.004 s used to be 366.29 when every step was read and 301.69
+    // when every fourth step was. In both timings the applied command is what a read at
+    // the step returns, read or not.
+    for timing in [0, 1] {
+        let every = run_reading(|_| true, timing);
+        let fourth = run_reading(|k| k % 4 == 0, timing);
+        let never = run_reading(|_| false, timing);
+        assert_eq!(every, fourth, "timing {timing}");
+        assert_eq!(every, never, "timing {timing}");
+    }
+}
+
+#[test]
+fn with_predicted_timing_an_input_set_after_the_step_changes_no_output() {
+    let fmu = library().instantiate("predicted");
+    fmu.initialize();
+    measure(&fmu, [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.9, 0.0]);
+    assert_eq!(fmu.do_step(0.0, 1e-3), OK);
+    let before = fmu.get_real(&CONTROL);
+    measure(&fmu, [0.3, 1.0, -0.2, 0.5, 0.1, 0.0, 1.0, -1.0]);
+    assert_eq!(fmu.get_real(&CONTROL), before);
+    // The next step takes the new measurement in.
+    assert_eq!(fmu.do_step(1e-3, 1e-3), OK);
+    assert_ne!(fmu.get_real(&CONTROL), before);
+}

@@ -25,7 +25,11 @@ from ndosmc_sim import paths
 from ndosmc_sim.fmu import FmuInfo, ParamValue, coerce, fmu_info
 
 #: Enumeration-typed controller parameters and their TypeDefinitions.
-CONTROLLER_ENUMERATIONS: dict[str, str] = {"mode": "Mode", "switching": "SwitchingLaw"}
+CONTROLLER_ENUMERATIONS: dict[str, str] = {
+    "mode": "Mode",
+    "switching": "SwitchingLaw",
+    "output_timing": "OutputTiming",
+}
 
 #: Display labels of the ``Mode`` items, keyed by the item names the FMU declares (the values
 #: come from the FMU; an item without a label here is shown by its name).

@@ -32,8 +32,10 @@ C library's as in Rust), so that it reproduces the FMUs' trajectory to round-off
   sw(s)``, ``e' = -c e + s``, with exact sliding for ``sgn``), the unbiased sampled disturbance
   observer, the gain-scheduled actual-system SMC (boundary layer with slope floor and the
   sampled-loop gain cap, or ``sgn``), the three modes, and the sampling semantics of the FMU (a
-  sample is consumed when it differs bitwise from the last one; a one-step-old sample is
-  predicted forward with the measured acceleration residual, which only a Jacobi master needs).
+  sample is consumed when it differs bitwise from the last one, at a step or, with
+  ``output_timing = feedthrough`` and before the first step, on a read; a sample taken in at
+  the latest step is predicted forward over its age, plus ``measurement_delay``, with the
+  commands applied over those intervals).
 
 State vectors are NumPy arrays ``[phi, dphi, theta, dtheta, psi, dpsi, z, dz]``; per-channel
 quantities are NumPy arrays of length 4 (roll, pitch, yaw, altitude). Scalars that the
@@ -42,6 +44,7 @@ equations need one by one (rates, angles) are taken out as Python floats once pe
 
 from __future__ import annotations
 
+import copy
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -104,7 +107,8 @@ _GAINS = (
 )
 #: The NdoSmcController FMU's parameters the port reads (all of them).
 CONTROLLER_PARAMETERS: tuple[str, ...] = (
-    *("mode", "switching", "use_external_reference", "predict_stale_samples"),
+    *("mode", "switching", "use_external_reference", "predict_stale_samples", "output_timing"),
+    "measurement_delay",
     *(f"{g}{i}" for g in _GAINS for i in range(1, 5)),
     *("m", "g", "Jr", "Ixx", "Iyy", "Izz", "l", "omega_r", "sampled_gain_limit"),
 )
@@ -124,7 +128,11 @@ CONTROLLER_ACTUATOR_PARAMETERS: tuple[str, ...] = (
 ENUMERATION_ITEMS: dict[str, tuple[str, ...]] = {
     "mode": ("traditional_smc", "gain_scheduled_smc", "ndosmc"),
     "switching": ("sign", "boundary_layer"),
+    "output_timing": ("predicted", "feedthrough"),
 }
+
+#: How many applied commands the controller remembers for its prediction (APPLIED_HISTORY).
+APPLIED_HISTORY = 64
 
 
 def _complete(
@@ -472,6 +480,8 @@ class _Config:
     epsilon: np.ndarray
     airframe: Airframe
     sampled_gain_limit: float
+    feedthrough: bool
+    measurement_delay: float
     coef: tuple[float, ...] = field(default=())
 
 
@@ -515,6 +525,8 @@ class NdoSmcModel:
             epsilon=_channels(p, "epsilon"),
             airframe=Airframe.from_params(p),
             sampled_gain_limit=float(p["sampled_gain_limit"]),
+            feedthrough=_item(enumerations, "output_timing", p["output_timing"]) == "feedthrough",
+            measurement_delay=float(p["measurement_delay"]),
         )
         cfg.coef = cfg.airframe.coefficients()
         self._validate(cfg)
@@ -531,7 +543,6 @@ class NdoSmcModel:
             not (cfg.boundary_layer and w > 0.0) for w in cfg.nominal_boundary.tolist()
         ]
         self.on_surface = [False] * 4
-        self.accel_residual = np.zeros(4)
         self.time = 0.0
         self.advanced = False
         self.nominal = np.zeros(N_STATES)
@@ -540,7 +551,8 @@ class NdoSmcModel:
         self.latest = ObserverPoint(0.0, np.zeros(N_STATES), np.zeros(4))
         self.held_u = np.zeros(4)
         self.last_step = 0.0
-        self.output_this_step: np.ndarray | None = None
+        #: (start, end, u) of the applied commands, oldest first
+        self.applied: list[tuple[float, float, np.ndarray]] = []
 
     @staticmethod
     def _validate(cfg: _Config) -> None:
@@ -554,6 +566,8 @@ class NdoSmcModel:
                 raise ValueError(f"invalid controller parameter: {name}")
         if not (math.isfinite(cfg.sampled_gain_limit) and cfg.sampled_gain_limit >= 0.0):
             raise ValueError("invalid controller parameter: sampled_gain_limit (finite, >= 0)")
+        if not (math.isfinite(cfg.measurement_delay) and cfg.measurement_delay >= 0.0):
+            raise ValueError("invalid controller parameter: measurement_delay (finite, >= 0)")
         if not cfg.airframe.is_physical():
             raise ValueError("invalid controller parameter: nominal airframe")
         if not np.all((cfg.rho >= 0.0) & (cfg.rho < 1.0)):
@@ -603,49 +617,57 @@ class NdoSmcModel:
         self._restart_from(self.measurement)
 
     def set_measurement(self, measured: np.ndarray) -> None:
-        """Store the latest measured plant state (consumed lazily)."""
+        """Store the latest measured plant state (taken in by :meth:`observe`)."""
         self.measurement = measured
 
-    def output(self, t: float) -> ControlOutput:
-        """The output at the controller's current time ``t`` from the latest sample."""
-        self._check_time(t)
+    def observe(self) -> None:
+        """Take in the latest measurement if it is a new sample."""
         self._consume()
-        out = self._compute()
-        self.output_this_step = out.u
-        return out
 
-    def advance(self, t: float, h: float) -> None:
-        """Advance from ``t`` over ``h``: integrate the nominal closed loop to ``t + h``."""
+    def output(self, t: float) -> ControlOutput:
+        """The output at the controller's current time ``t``; changes nothing."""
+        self._check_time(t)
+        reads = self.cfg.feedthrough or not self.advanced
+        take_in = reads and self.measurement.tobytes() != self.latest.sample.tobytes()
+        if not take_in and t == self.time:
+            return self._compute()
+        view = copy.copy(self)
+        view.time = t
+        if take_in:
+            view.on_surface = list(self.on_surface)
+            view._consume()
+        return view._compute()
+
+    def advance(self, t: float, h: float, applied: np.ndarray) -> None:
+        """Advance from ``t`` over ``h`` with ``applied`` held: integrate the nominal closed loop
+        to ``t + h``."""
         self._check_time(t)
         if not (math.isfinite(h) and h > 0.0):
             raise ValueError(f"invalid step size {h}")
+        self.time = t
         self._consume()
-        applied = self.output_this_step if self.output_this_step is not None else None
-        if applied is None:
-            applied = self._compute().u
         self._advance_nominal(self.time, h)
-        self.held_u = applied
+        self.held_u = np.array(applied, dtype=float)
         self.last_step = h
-        self.output_this_step = None
+        self.applied.append((self.time, self.time + h, self.held_u))
+        if len(self.applied) > APPLIED_HISTORY:
+            del self.applied[0]
         self.time += h
         self.advanced = True
 
     # -- internals -------------------------------------------------------------------------
     def _check_time(self, t: float) -> None:
-        if math.isfinite(t) and abs(t - self.time) <= TIME_TOLERANCE * (1.0 + abs(self.time)):
-            self.time = t
-        else:
+        if not (math.isfinite(t) and abs(t - self.time) <= TIME_TOLERANCE * (1.0 + abs(self.time))):
             raise ValueError(f"time mismatch: controller is at t = {self.time}, asked for t = {t}")
 
     def _restart_from(self, measured: np.ndarray) -> None:
         self.nominal = measured.copy()
         self.on_surface = [False] * 4
-        self.accel_residual = np.zeros(4)
         self.anchor = None
         self.latest = ObserverPoint(self.time, measured.copy(), np.zeros(4))
         self.held_u = np.array([0.0, 0.0, 0.0, self.cfg.airframe.m * self.cfg.airframe.g])
         self.last_step = 0.0
-        self.output_this_step = None
+        self.applied = []
 
     def _consume(self) -> None:
         m = self.measurement
@@ -664,22 +686,6 @@ class NdoSmcModel:
             self.latest = self._update(self.anchor, self.time, measured)
         else:
             self.latest = ObserverPoint(self.time, measured, self.latest.estimate)
-        self.accel_residual = self._measured_accel_residual()
-
-    def _measured_accel_residual(self) -> np.ndarray:
-        """Measured mean rate acceleration over the last interval minus the nominal one."""
-        anchor, latest = self.anchor, self.latest
-        if anchor is None:
-            return np.zeros(4)
-        interval = latest.time - anchor.time
-        if math.isnan(interval) or interval <= 0.0:
-            return np.zeros(4)
-        mid = (anchor.sample + latest.sample) * 0.5
-        drift, gain = _drift_gain(self.cfg.coef, mid.tolist())
-        before, after = anchor.sample, latest.sample
-        with np.errstate(all="ignore"):
-            residual = (after[1::2] - before[1::2]) / interval - (drift + gain * self.held_u)
-        return np.where(np.isfinite(residual), residual, 0.0)
 
     def _update(self, start: ObserverPoint, time: float, sample: np.ndarray) -> ObserverPoint:
         interval = time - start.time
@@ -743,17 +749,34 @@ class NdoSmcModel:
 
     def _state_now(self, d_hat: np.ndarray) -> tuple[np.ndarray, float]:
         latest = self.latest
-        age = max(self.time - latest.time, 0.0)
-        one_step_old = age > 0.0 and age <= self.last_step * (1.0 + 1e-9)
-        if not (self.cfg.predict and one_step_old):
+        taken = latest.time - self.cfg.measurement_delay
+        age = max(self.time - taken, 0.0)
+        tolerance = TIME_TOLERANCE * (1.0 + abs(self.time))
+        fresh = self.time - latest.time <= self.last_step + tolerance
+        if not (self.cfg.predict and fresh) or age <= tolerance:
             return latest.sample, age
-        horizon = age
-        sample = latest.sample
-        drift, gain = _drift_gain(self.cfg.coef, sample.tolist())
-        accel = drift + gain * self.held_u + self.accel_residual
-        x = sample.copy()
-        x[0::2] += horizon * (sample[1::2] + d_hat) + 0.5 * horizon * horizon * accel
-        x[1::2] += horizon * accel
+        applied = self.applied
+        first = next((n for n, i in enumerate(applied) if i[1] > taken + tolerance), len(applied))
+        covered = (
+            first < len(applied)
+            and applied[first][0] <= taken + tolerance
+            and abs(applied[-1][1] - self.time) <= tolerance
+        )
+        if not covered:
+            return latest.sample, age
+        x = latest.sample.copy()
+        start = taken
+        for begin, end, u in applied[first:]:
+            horizon = end - max(start, begin)
+            start = end
+            if horizon <= 0.0:
+                continue
+            drift, gain = _drift_gain(self.cfg.coef, x.tolist())
+            accel = drift + gain * u
+            x[0::2] += horizon * (x[1::2] + d_hat) + 0.5 * horizon * horizon * accel
+            x[1::2] += horizon * accel
+        if not np.all(np.isfinite(x)):
+            return latest.sample, age
         return x, age
 
     def _reaching(self, k: np.ndarray, delta: np.ndarray, gain_cap: float) -> np.ndarray:
@@ -934,7 +957,8 @@ def simulate(
         row[20:24] = o.reference
         if k < n:
             plant.advance(t, steps[k], o.u)
-            ctrl.advance(t, steps[k])
+            # What the FMU applies over the step: its output at the step, inputs as set.
+            ctrl.advance(t, steps[k], ctrl.output(t).u)
             x = plant.state
             if jacobi:
                 o = ctrl.output(times[k + 1])  # before the new sample is set

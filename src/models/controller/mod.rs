@@ -128,11 +128,8 @@ impl ControllerFmu {
         format!("{{\n{}\n}}\n", entries.join(",\n"))
     }
 
-    fn controller_mut(&mut self) -> Result<&mut NdoSmc, String> {
-        let controller = self
-            .controller
-            .as_mut()
-            .ok_or_else(|| "the controller is not initialized".to_string())?;
+    /// Hands the inputs as last set (measurement, external reference) to `controller`.
+    fn push_inputs(&self, controller: &mut NdoSmc) {
         controller.set_measurement(&measurement_in_z_up(self.frame, &self.measured));
         if self.config.use_external_reference {
             controller.set_external_reference(&reference_in_z_up(
@@ -140,7 +137,55 @@ impl ControllerFmu {
                 &self.external_reference,
             ));
         }
-        Ok(controller)
+    }
+
+    /// The output at `time` and what the actuator stage applies of it, from the state and
+    /// the inputs as they are. Changes nothing: a read and a step see the same command.
+    fn law_at(&self, time: f64) -> Result<(ControlOutput, Actuated), String> {
+        let controller = self
+            .controller
+            .as_ref()
+            .ok_or_else(|| "the controller is not initialized".to_string())?;
+        let law = |c: &NdoSmc| {
+            c.output(time)
+                .map_err(|e| format!("cannot compute the control at t = {time} s: {e}"))
+        };
+        let output = if controller.output_reads_measurement() {
+            let mut view = controller.clone();
+            self.push_inputs(&mut view);
+            law(&view)?
+        } else {
+            law(controller)?
+        };
+        Ok(self.actuate(output))
+    }
+
+    /// The actuator stage: within the rotors' limits, thrust and tilt before yaw; `U1..U4`
+    /// of the output become the applied command, which the law, the observer and the next
+    /// step use.
+    fn actuate(&self, mut output: ControlOutput) -> (ControlOutput, Actuated) {
+        let l = self.config.airframe.l;
+        let actuated = match &self.mixer {
+            None => Actuated {
+                rotor_cmd: [0.0; 4],
+                thrust: output.u[3],
+                moment: [l * output.u[0], l * output.u[1], l * output.u[2]],
+            },
+            Some(mixer) => {
+                let c = &self.rotors.command;
+                let b = self.rotors.coefficients.thrust;
+                let (f_min, f_max) = (b * c.w_min * c.w_min, b * c.w_max * c.w_max);
+                let wanted = Wrench::from_generalized(&output.u, l);
+                let (thrusts, applied) = mixer.allocate_within(&wanted, f_min, f_max);
+                output.u = applied.to_generalized(l);
+                Actuated {
+                    rotor_cmd: thrusts.map(|f| c.command_for_thrust(f)),
+                    thrust: applied.thrust,
+                    moment: [applied.mx, applied.my, applied.mz],
+                }
+            }
+        };
+        (output, actuated)
     }
 }
 
@@ -188,59 +233,27 @@ impl Model for ControllerFmu {
         controller
             .initialize(start_time, &measurement_in_z_up(self.frame, &self.measured))
             .map_err(|e| e.to_string())?;
+        self.push_inputs(&mut controller);
         self.controller = Some(controller);
         self.update_outputs(start_time)
     }
 
     fn update_outputs(&mut self, time: f64) -> Result<(), String> {
-        let mut output = self
-            .controller_mut()?
-            .output(time)
-            .map_err(|e| format!("cannot compute the control at t = {time} s: {e}"))?;
-        let l = self.config.airframe.l;
-        self.actuated = match &self.mixer {
-            None => Actuated {
-                rotor_cmd: [0.0; 4],
-                thrust: output.u[3],
-                moment: [l * output.u[0], l * output.u[1], l * output.u[2]],
-            },
-            Some(mixer) => {
-                // Within the rotors' limits, thrust and tilt before yaw; the law, the
-                // observer and the next step use what is applied.
-                let c = &self.rotors.command;
-                let b = self.rotors.coefficients.thrust;
-                let (f_min, f_max) = (b * c.w_min * c.w_min, b * c.w_max * c.w_max);
-                let wanted = Wrench::from_generalized(&output.u, l);
-                let (thrusts, applied) = mixer.allocate_within(&wanted, f_min, f_max);
-                output.u = applied.to_generalized(l);
-                if let Some(controller) = &mut self.controller {
-                    controller.set_applied(output.u);
-                }
-                Actuated {
-                    rotor_cmd: thrusts.map(|f| c.command_for_thrust(f)),
-                    thrust: applied.thrust,
-                    moment: [applied.mx, applied.my, applied.mz],
-                }
-            }
-        };
-        self.output = output;
+        (self.output, self.actuated) = self.law_at(time)?;
         Ok(())
     }
 
     fn do_step(&mut self, time: f64, step: f64) -> Result<(), StepError> {
-        // With an actuator stage the applied command must exist before the step, read or
-        // not (without one the law computes it in `advance`, as before).
-        let unread = self
+        // What is applied over the step is what a read now returns, read or not.
+        let (output, _) = self.law_at(time).map_err(StepError::Error)?;
+        let mut controller = self
             .controller
-            .as_ref()
-            .is_some_and(|c| !c.has_output_this_step());
-        if self.mixer.is_some() && unread {
-            self.update_outputs(time).map_err(StepError::Error)?;
-        }
-        let controller = self.controller_mut().map_err(StepError::Error)?;
-        controller
-            .advance(time, step)
-            .map_err(|e| StepError::Discard(format!("the controller cannot advance: {e}")))
+            .take()
+            .ok_or_else(|| StepError::Error("the controller is not initialized".to_string()))?;
+        self.push_inputs(&mut controller);
+        let result = controller.advance(time, step, output.u);
+        self.controller = Some(controller);
+        result.map_err(|e| StepError::Discard(format!("the controller cannot advance: {e}")))
     }
 
     fn save(&self, out: &mut StateWriter) {

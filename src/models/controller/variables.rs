@@ -4,7 +4,7 @@
 //! are the project's tuning, `ControllerConfig::default()` (a test checks that the two
 //! agree).
 
-use crate::control::modes::{Mode, SwitchingLaw};
+use crate::control::modes::{Mode, OutputTiming, SwitchingLaw};
 use crate::physics::options::{Actuation, ArmLayout, Frame};
 
 const POSITIVE: f64 = 1e-12;
@@ -154,6 +154,16 @@ crate::fmu_variables! {
         /// When the measurement is older than the controller time (Jacobi masters), predict it
         /// forward by its age
         predict_stale_samples: parameter Boolean start(true) => { config.predict_stale_samples };
+        /// When the output takes in the measured inputs: predicted (computed in the step that
+        /// leads to the communication point from the sample set before it, predicted over
+        /// the step with the applied command; the same in every master order) or
+        /// feedthrough (from the inputs set at the same point; for Gauss-Seidel masters)
+        output_timing: parameter Enumeration(OutputTiming) start(OutputTiming::Predicted)
+            => { config.output_timing };
+        /// Known age of the measured inputs when they are set (the plant's sensor latency),
+        /// over which they are predicted too; 0 if unknown (never needed for stability)
+        measurement_delay: parameter Real unit("s") start(0.0) range(0.0, 0.1)
+            => { config.measurement_delay };
         /// Surface slope c of s = c*e + e' and delta = c*zeta + zeta'
         c[4]: parameter Real unit("1/s") start(50.0) range(POSITIVE, INF) each(CHANNELS)
             => { config.c };

@@ -93,7 +93,9 @@ class NdoSmcControllerPy(Fmi2Slave):
         assert self._model is not None
         self._model.set_measurement(self._meas.copy())
         try:
-            self._model.advance(current_time, step_size)
+            # What is applied over the step is what a read now returns, read or not.
+            applied = self._model.output(current_time).u
+            self._model.advance(current_time, step_size, applied)
         except (ValueError, ArithmeticError) as exc:
             self.log(str(exc))
             return False
