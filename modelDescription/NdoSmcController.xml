@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{a2050eee-8754-a6fd-d2b6-07290fb79113}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{c8ed2c4a-12c3-8deb-5b6e-e7a9e5a798e1}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NdoSmcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -302,238 +302,250 @@
     <ScalarVariable name="measurement_delay" valueReference="65" description="Known age of the measured inputs when they are set (the plant&apos;s sensor latency), over which they are predicted too; 0 if unknown (never needed for stability)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="0.1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c1" valueReference="66" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="latency_margin" valueReference="66" description="Samples of measurement latency the actual-system gains are limited for without knowing of them (the loop-bandwidth rule, docs/CONTROLLER.md); 0 if the plant has none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="100.0" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="matched_observer_gain" valueReference="67" description="Gain of the matched-disturbance observer (mode ndosmc): the rate acceleration the nominal model misses with the applied command (mass and inertia mismatch, a weak rotor), filtered and cancelled in the law; limited to half the loop bandwidth (0: off, the paper&apos;s law)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c1" valueReference="68" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c2" valueReference="67" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c2" valueReference="69" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c3" valueReference="68" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c3" valueReference="70" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c4" valueReference="69" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c4" valueReference="71" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k1" valueReference="70" description="Proportional reaching gain k of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k1" valueReference="72" description="Proportional reaching gain k of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k2" valueReference="71" description="Proportional reaching gain k of the nominal SMC, eq. 13 (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k2" valueReference="73" description="Proportional reaching gain k of the nominal SMC, eq. 13 (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k3" valueReference="72" description="Proportional reaching gain k of the nominal SMC, eq. 13 (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k3" valueReference="74" description="Proportional reaching gain k of the nominal SMC, eq. 13 (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k4" valueReference="73" description="Proportional reaching gain k of the nominal SMC, eq. 13 (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k4" valueReference="75" description="Proportional reaching gain k of the nominal SMC, eq. 13 (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta1" valueReference="74" description="Switching gain eta of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta1" valueReference="76" description="Switching gain eta of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta2" valueReference="75" description="Switching gain eta of the nominal SMC, eq. 13 (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta2" valueReference="77" description="Switching gain eta of the nominal SMC, eq. 13 (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta3" valueReference="76" description="Switching gain eta of the nominal SMC, eq. 13 (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta3" valueReference="78" description="Switching gain eta of the nominal SMC, eq. 13 (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="1.8"/>
     </ScalarVariable>
-    <ScalarVariable name="eta4" valueReference="77" description="Switching gain eta of the nominal SMC, eq. 13 (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta4" valueReference="79" description="Switching gain eta of the nominal SMC, eq. 13 (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda1" valueReference="78" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda1" valueReference="80" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda2" valueReference="79" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda2" valueReference="81" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda3" valueReference="80" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda3" valueReference="82" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda4" valueReference="81" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda4" valueReference="83" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="h1" valueReference="82" description="Observer gain h, eq. 24-25 (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h1" valueReference="84" description="Observer gain h, eq. 24-25 (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="h2" valueReference="83" description="Observer gain h, eq. 24-25 (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h2" valueReference="85" description="Observer gain h, eq. 24-25 (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="h3" valueReference="84" description="Observer gain h, eq. 24-25 (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h3" valueReference="86" description="Observer gain h, eq. 24-25 (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="h4" valueReference="85" description="Observer gain h, eq. 24-25 (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h4" valueReference="87" description="Observer gain h, eq. 24-25 (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boundary1" valueReference="86" description="Boundary-layer width on delta (switching = boundary_layer) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boundary1" valueReference="88" description="Boundary-layer width on delta (switching = boundary_layer) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="boundary2" valueReference="87" description="Boundary-layer width on delta (switching = boundary_layer) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boundary2" valueReference="89" description="Boundary-layer width on delta (switching = boundary_layer) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="boundary3" valueReference="88" description="Boundary-layer width on delta (switching = boundary_layer) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boundary3" valueReference="90" description="Boundary-layer width on delta (switching = boundary_layer) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="boundary4" valueReference="89" description="Boundary-layer width on delta (switching = boundary_layer) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boundary4" valueReference="91" description="Boundary-layer width on delta (switching = boundary_layer) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="nominal_boundary1" valueReference="90" description="Boundary-layer width on the nominal s (switching = boundary_layer) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nominal_boundary1" valueReference="92" description="Boundary-layer width on the nominal s (switching = boundary_layer) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="nominal_boundary2" valueReference="91" description="Boundary-layer width on the nominal s (switching = boundary_layer) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nominal_boundary2" valueReference="93" description="Boundary-layer width on the nominal s (switching = boundary_layer) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="nominal_boundary3" valueReference="92" description="Boundary-layer width on the nominal s (switching = boundary_layer) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nominal_boundary3" valueReference="94" description="Boundary-layer width on the nominal s (switching = boundary_layer) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="nominal_boundary4" valueReference="93" description="Boundary-layer width on the nominal s (switching = boundary_layer) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nominal_boundary4" valueReference="95" description="Boundary-layer width on the nominal s (switching = boundary_layer) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="max_switching_slope1" valueReference="94" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_switching_slope1" valueReference="96" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_switching_slope2" valueReference="95" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_switching_slope2" valueReference="97" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_switching_slope3" valueReference="96" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_switching_slope3" valueReference="98" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_switching_slope4" valueReference="97" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_switching_slope4" valueReference="99" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="rho1" valueReference="98" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho1" valueReference="100" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.49" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="rho2" valueReference="99" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho2" valueReference="101" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.49" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="rho3" valueReference="100" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho3" valueReference="102" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.49" start="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="rho4" valueReference="101" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho4" valueReference="103" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.49" start="0.07"/>
     </ScalarVariable>
-    <ScalarVariable name="observer_error_bound1" valueReference="102" description="Bound of the observer error |d - d_hat| for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="observer_error_bound1" valueReference="104" description="Bound of the observer error |d - d_hat| for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="observer_error_bound2" valueReference="103" description="Bound of the observer error |d - d_hat| for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="observer_error_bound2" valueReference="105" description="Bound of the observer error |d - d_hat| for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="observer_error_bound3" valueReference="104" description="Bound of the observer error |d - d_hat| for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="observer_error_bound3" valueReference="106" description="Bound of the observer error |d - d_hat| for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="observer_error_bound4" valueReference="105" description="Bound of the observer error |d - d_hat| for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="observer_error_bound4" valueReference="107" description="Bound of the observer error |d - d_hat| for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="mismatched_bound1" valueReference="106" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mismatched_bound1" valueReference="108" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.6"/>
     </ScalarVariable>
-    <ScalarVariable name="mismatched_bound2" valueReference="107" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mismatched_bound2" valueReference="109" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="mismatched_bound3" valueReference="108" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mismatched_bound3" valueReference="110" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="mismatched_bound4" valueReference="109" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mismatched_bound4" valueReference="111" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="matched_bound1" valueReference="110" description="Bound D* of the matched disturbance for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="matched_bound1" valueReference="112" description="Bound D* of the matched disturbance for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="matched_bound2" valueReference="111" description="Bound D* of the matched disturbance for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="matched_bound2" valueReference="113" description="Bound D* of the matched disturbance for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="matched_bound3" valueReference="112" description="Bound D* of the matched disturbance for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="matched_bound3" valueReference="114" description="Bound D* of the matched disturbance for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="matched_bound4" valueReference="113" description="Bound D* of the matched disturbance for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="matched_bound4" valueReference="115" description="Bound D* of the matched disturbance for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon1" valueReference="114" description="Margin epsilon added to the scheduled gain K(x) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="epsilon1" valueReference="116" description="Margin epsilon added to the scheduled gain K(x) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon2" valueReference="115" description="Margin epsilon added to the scheduled gain K(x) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="epsilon2" valueReference="117" description="Margin epsilon added to the scheduled gain K(x) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon3" valueReference="116" description="Margin epsilon added to the scheduled gain K(x) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="epsilon3" valueReference="118" description="Margin epsilon added to the scheduled gain K(x) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon4" valueReference="117" description="Margin epsilon added to the scheduled gain K(x) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="epsilon4" valueReference="119" description="Margin epsilon added to the scheduled gain K(x) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="m" valueReference="118" description="Nominal mass of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m" valueReference="120" description="Nominal mass of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-12" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="g" valueReference="119" description="Gravitational acceleration of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g" valueReference="121" description="Gravitational acceleration of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="Jr" valueReference="120" description="Nominal rotor inertia of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Jr" valueReference="122" description="Nominal rotor inertia of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.0" start="6.5e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="Ixx" valueReference="121" description="Nominal moment of inertia about x of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ixx" valueReference="123" description="Nominal moment of inertia about x of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-12" start="0.00025"/>
     </ScalarVariable>
-    <ScalarVariable name="Iyy" valueReference="122" description="Nominal moment of inertia about y of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Iyy" valueReference="124" description="Nominal moment of inertia about y of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-12" start="0.000232"/>
     </ScalarVariable>
-    <ScalarVariable name="Izz" valueReference="123" description="Nominal moment of inertia about z of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Izz" valueReference="125" description="Nominal moment of inertia about z of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-12" start="0.000373"/>
     </ScalarVariable>
-    <ScalarVariable name="l" valueReference="124" description="Nominal arm length of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l" valueReference="126" description="Nominal arm length of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-12" start="0.225"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_r" valueReference="125" description="Relative rotor speed assumed by the nominal model of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="omega_r" valueReference="127" description="Relative rotor speed assumed by the nominal model of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="frame" valueReference="126" description="Axes of the measured inputs and of the external reference: the paper&apos;s z up, or NED/FRD (pitch, yaw, z and their rates change sign); the control outputs are in the plant&apos;s input convention either way, the internal signals (references in use, nominal model) in z up" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="frame" valueReference="128" description="Axes of the measured inputs and of the external reference: the paper&apos;s z up, or NED/FRD (pitch, yaw, z and their rates change sign); the control outputs are in the plant&apos;s input convention either way, the internal signals (references in use, nominal model) in z up" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Frame" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="actuation" valueReference="127" description="What the outputs drive: the paper&apos;s generalised U1..U4 only, or rotor commands of one kind too (U1..U4 are then the applied, saturated control)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="actuation" valueReference="129" description="What the outputs drive: the paper&apos;s generalised U1..U4 only, or rotor commands of one kind too (U1..U4 are then the applied, saturated control)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Actuation" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="layout" valueReference="128" description="Arm layout of the actuator stage (the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="layout" valueReference="130" description="Arm layout of the actuator stage (the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ArmLayout" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_arm1" valueReference="129" description="Arm (1..4, see layout) that each rotor sits on (rotor 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_arm1" valueReference="131" description="Arm (1..4, see layout) that each rotor sits on (rotor 1)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_arm2" valueReference="130" description="Arm (1..4, see layout) that each rotor sits on (rotor 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_arm2" valueReference="132" description="Arm (1..4, see layout) that each rotor sits on (rotor 2)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_arm3" valueReference="131" description="Arm (1..4, see layout) that each rotor sits on (rotor 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_arm3" valueReference="133" description="Arm (1..4, see layout) that each rotor sits on (rotor 3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_arm4" valueReference="132" description="Arm (1..4, see layout) that each rotor sits on (rotor 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_arm4" valueReference="134" description="Arm (1..4, see layout) that each rotor sits on (rotor 4)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_spin1" valueReference="133" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_spin1" valueReference="135" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 1)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_spin2" valueReference="134" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_spin2" valueReference="136" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 2)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_spin3" valueReference="135" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_spin3" valueReference="137" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_spin4" valueReference="136" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_spin4" valueReference="138" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 4)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust_factor" valueReference="137" description="Rotor thrust factor b (thrust = b*w^2), Table 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="thrust_factor" valueReference="139" description="Rotor thrust factor b (thrust = b*w^2), Table 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s2/rad2" min="1e-12" start="3.13e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="drag_factor" valueReference="138" description="Rotor drag factor d (yaw torque = d*w^2), Table 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="drag_factor" valueReference="140" description="Rotor drag factor d (yaw torque = d*w^2), Table 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s2/rad2" min="1e-12" start="7.5e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_speed_min" valueReference="139" description="Lowest rotor speed (zero throttle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_speed_min" valueReference="141" description="Lowest rotor speed (zero throttle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_speed_max" valueReference="140" description="Highest rotor speed (full throttle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_speed_max" valueReference="142" description="Highest rotor speed (full throttle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1e-12" start="300.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pwm_min" valueReference="141" description="PWM pulse width of zero throttle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pwm_min" valueReference="143" description="PWM pulse width of zero throttle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="us" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pwm_max" valueReference="142" description="PWM pulse width of full throttle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pwm_max" valueReference="144" description="PWM pulse width of full throttle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="us" min="0.0" start="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="sampled_gain_limit" valueReference="143" description="Largest (lambda + K/width)*T for a communication step T; above it both gains are scaled down so that the sampled loop stays stable (0: no limit)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="motor_tau_up" valueReference="145" description="Motor time constant while speeding up, as the plant&apos;s (0: ideal motor); the law estimates the rotor speeds with it and limits its gains for it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_tau_down" valueReference="146" description="Motor time constant while slowing down, as the plant&apos;s (0: ideal motor)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sampled_gain_limit" valueReference="147" description="Largest (lambda + K/width)*T for a communication step T; above it both gains are scaled down so that the sampled loop stays stable (0: no limit)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -581,46 +593,46 @@
       <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="29" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="30" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="31" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="32" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="29" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="30" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="31" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="32" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -255,8 +255,11 @@ mod tests {
         let scenario = Scenario::default();
         let amplitude = scenario.plant.disturbance.mismatched_amplitude;
         for mode in [Mode::TraditionalSmc, Mode::GainScheduledSmc] {
+            // Remark 3 assumes the surface is reached and held: the strong reaching of an
+            // ideal loop (no latency to allow for), not the default's latency margin.
             let config = ControllerConfig {
                 mode,
+                latency_margin: 0.0,
                 ..ControllerConfig::default()
             };
             let records = simulate(&Scenario {

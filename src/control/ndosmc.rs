@@ -34,7 +34,8 @@ use super::observer::{DisturbanceObserver, ObserverPoint};
 use super::reference::{Reference, ReferenceSample};
 use super::serial::{Reader, Writer};
 use super::smc::{
-    GainSchedule, TrackingGains, UncertaintyBounds, checked_input_gain, reaching_term,
+    GainSchedule, TrackingGains, UncertaintyBounds, checked_input_gain, loop_bandwidth,
+    reaching_term,
 };
 use crate::fmi::spec::FmiEnumeration;
 use crate::physics::quadrotor::{as_array, from_array};
@@ -63,7 +64,7 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 const SERIAL_VERSION: f64 = 2.0;
 
 /// Number of `f64`s [`NdoSmc::save`] appends (fixed for a format version).
-pub const SERIALIZED_LEN: usize = 520;
+pub const SERIALIZED_LEN: usize = 539;
 
 /// Every parameter of the controller; per-channel arrays are ordered roll, pitch, yaw,
 /// altitude.
@@ -108,6 +109,17 @@ pub struct ControllerConfig {
     /// The measurement's known age when it is set (the plant's sensor latency), over which
     /// the sample is predicted too (s); 0 when unknown. Never needed for stability.
     pub measurement_delay: f64,
+    /// Samples of measurement latency the actual-system gains are limited for without
+    /// knowing of them ([`loop_bandwidth`]).
+    pub latency_margin: f64,
+    /// First-order lag of the actuators (s), e.g. the motors' time constant; the
+    /// actual-system gains are limited for it ([`loop_bandwidth`]). 0: none.
+    pub actuator_lag: f64,
+    /// Gain of the matched-disturbance observer (1/s) in [`Mode::Ndosmc`]: the rate
+    /// acceleration the nominal model misses with the applied command (mass and inertia
+    /// mismatch, a weak rotor), low-pass filtered and cancelled in the law. Limited to half
+    /// the loop's bandwidth; 0 disables it (the paper's law).
+    pub matched_gain: f64,
 }
 
 impl Default for ControllerConfig {
@@ -137,6 +149,9 @@ impl Default for ControllerConfig {
             use_external_reference: false,
             output_timing: OutputTiming::Predicted,
             measurement_delay: 0.0,
+            latency_margin: 2.0,
+            actuator_lag: 0.0,
+            matched_gain: 20.0,
         }
     }
 }
@@ -164,6 +179,7 @@ impl ControllerConfig {
             // The paper's loop is continuous: the closest sampled one reads the measurement
             // of the same instant.
             output_timing: OutputTiming::Feedthrough,
+            matched_gain: 0.0,
             ..Self::default()
         }
     }
@@ -206,10 +222,15 @@ impl ControllerConfig {
                 "sampled_gain_limit (finite, >= 0)",
             ));
         }
-        if !(self.measurement_delay.is_finite() && self.measurement_delay >= 0.0) {
-            return Err(ControlError::InvalidConfig(
-                "measurement_delay (finite, >= 0)",
-            ));
+        for (value, name) in [
+            (self.measurement_delay, "measurement_delay (finite, >= 0)"),
+            (self.latency_margin, "latency_margin (finite, >= 0)"),
+            (self.actuator_lag, "actuator_lag (finite, >= 0)"),
+            (self.matched_gain, "matched_gain (finite, >= 0)"),
+        ] {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(ControlError::InvalidConfig(name));
+            }
         }
         GainSchedule::new(&self.airframe, &self.bounds).map(|_| ())
     }
@@ -284,6 +305,31 @@ impl AppliedHistory {
     pub fn intervals(&self) -> &[AppliedInterval] {
         &self.intervals[..self.len]
     }
+
+    /// The time-weighted mean command over `[from, to]`, if the history covers it.
+    pub fn mean_over(&self, from: f64, to: f64) -> Option<[f64; 4]> {
+        let span = to - from;
+        if !(span > 0.0) {
+            return None;
+        }
+        let tolerance = TIME_TOLERANCE * (1.0 + to.abs());
+        let intervals = self.intervals();
+        let first = intervals.first()?;
+        let last = intervals.last()?;
+        if first.start > from + tolerance || last.end < to - tolerance {
+            return None;
+        }
+        let mut sum = [0.0; 4];
+        for interval in intervals {
+            let overlap = interval.end.min(to) - interval.start.max(from);
+            if overlap > 0.0 {
+                for (s, u) in sum.iter_mut().zip(&interval.u) {
+                    *s += overlap * u;
+                }
+            }
+        }
+        Some(sum.map(|s| s / span))
+    }
 }
 
 /// The NDOSMC controller as a co-simulation slave (see the module documentation).
@@ -302,7 +348,17 @@ pub struct NdoSmc {
     external_reference: Reference,
     held_u: [f64; 4],
     last_step: f64,
+    /// [`loop_bandwidth`] at `last_step` (infinite before the first step).
+    bandwidth: f64,
     applied: AppliedHistory,
+    /// The matched-disturbance estimate after the latest sample, and after the one before
+    /// (the observer's anchor), per channel (rad/s2; m/s2).
+    matched: [f64; 4],
+    matched_before: [f64; 4],
+    /// The rate of change of `d_hat`, filtered like the matched estimate, after the latest
+    /// sample and after the one before: the law's feed-forward of `d_hat'`.
+    d_hat_rate: [f64; 4],
+    d_hat_rate_before: [f64; 4],
 }
 
 impl NdoSmc {
@@ -326,7 +382,12 @@ impl NdoSmc {
             },
             held_u: [0.0; 4],
             last_step: 0.0,
+            bandwidth: f64::INFINITY,
             applied: AppliedHistory::default(),
+            matched: [0.0; 4],
+            matched_before: [0.0; 4],
+            d_hat_rate: [0.0; 4],
+            d_hat_rate_before: [0.0; 4],
         })
     }
 
@@ -355,7 +416,12 @@ impl NdoSmc {
         self.observer = DisturbanceObserver::new(self.config.h, self.time, measured);
         self.held_u = [0.0, 0.0, 0.0, self.config.airframe.hover_thrust()];
         self.last_step = 0.0;
+        self.bandwidth = f64::INFINITY;
         self.applied = AppliedHistory::default();
+        self.matched = [0.0; 4];
+        self.matched_before = [0.0; 4];
+        self.d_hat_rate = [0.0; 4];
+        self.d_hat_rate_before = [0.0; 4];
     }
 
     /// Stores the latest measured plant state (consumed by [`Self::observe`]).
@@ -387,12 +453,95 @@ impl NdoSmc {
             return Err(ControlError::NonFinite("measurement"));
         }
         let measured = self.measurement;
-        if self.advanced {
-            self.observer.consume(self.time, &measured);
-        } else {
+        if !self.advanced {
             self.restart_from(&measured);
+            return Ok(());
+        }
+        // The matched estimate moves with the observer: forward from the latest sample,
+        // or, for a corrected sample at the same time, again from the anchor.
+        let from = if self.time > self.observer.latest.time {
+            self.matched_before = self.matched;
+            self.d_hat_rate_before = self.d_hat_rate;
+            Some(self.observer.latest)
+        } else {
+            self.observer.anchor.filter(|a| self.time > a.time)
+        };
+        if let Some(from) = &from {
+            self.matched = self.matched_update(from, self.time, &measured);
+        }
+        self.observer.consume(self.time, &measured);
+        if let Some(from) = &from {
+            self.d_hat_rate = self.d_hat_rate_update(from);
         }
         Ok(())
+    }
+
+    /// The filtered rate of `d_hat` after the observer's latest update from `from`.
+    fn d_hat_rate_update(&self, from: &ObserverPoint) -> [f64; 4] {
+        let gain = self.config.matched_gain.min(0.5 * self.bandwidth);
+        let latest = &self.observer.latest;
+        let interval = latest.time - from.time;
+        if !(gain > 0.0 && interval > 0.0) {
+            return self.d_hat_rate_before;
+        }
+        let blend = -(-gain * interval).exp_m1();
+        std::array::from_fn(|i| {
+            let rate = (latest.estimate[i] - from.estimate[i]) / interval;
+            let r = self.d_hat_rate_before[i];
+            if rate.is_finite() {
+                r + blend * (rate - r)
+            } else {
+                r
+            }
+        })
+    }
+
+    /// The matched estimate after the interval from `from` to the new `sample` at `time`:
+    /// the measured mean rate acceleration minus the nominal model's with the mean command
+    /// applied over the interval (shifted by the known measurement delay), filtered with
+    /// the exact step of `m' = g*(residual - m)`. Unchanged where the history does not cover
+    /// the interval or the residual is not finite.
+    fn matched_update(&self, from: &ObserverPoint, time: f64, sample: &State) -> [f64; 4] {
+        let gain = self.config.matched_gain.min(0.5 * self.bandwidth);
+        let interval = time - from.time;
+        let delay = self.config.measurement_delay;
+        let (Some(u), true) = (
+            self.applied.mean_over(from.time - delay, time - delay),
+            gain > 0.0 && interval > 0.0,
+        ) else {
+            return self.matched_before;
+        };
+        let mid = (from.sample + sample) * 0.5;
+        let airframe = &self.config.airframe;
+        let (drift, input_gain) = (airframe.drift(&mid), airframe.input_gain(&mid));
+        let (before, after) = (as_array(&from.sample), as_array(sample));
+        let blend = -(-gain * interval).exp_m1();
+        std::array::from_fn(|i| {
+            let r = rate_index(i);
+            let residual = (after[r] - before[r]) / interval - (drift[i] + input_gain[i] * u[i]);
+            let m = self.matched_before[i];
+            if residual.is_finite() {
+                m + blend * (residual - m)
+            } else {
+                m
+            }
+        })
+    }
+
+    /// The matched-disturbance estimate in use (0 outside [`Mode::Ndosmc`]).
+    pub fn matched_estimate(&self) -> [f64; 4] {
+        match self.config.mode {
+            Mode::Ndosmc => self.matched,
+            Mode::TraditionalSmc | Mode::GainScheduledSmc => [0.0; 4],
+        }
+    }
+
+    /// The filtered `d_hat'` in use (0 outside [`Mode::Ndosmc`]).
+    pub fn d_hat_rate(&self) -> [f64; 4] {
+        match self.config.mode {
+            Mode::Ndosmc => self.d_hat_rate,
+            Mode::TraditionalSmc | Mode::GainScheduledSmc => [0.0; 4],
+        }
     }
 
     /// The law at the controller's current time from the latest consumed sample. Changes
@@ -450,6 +599,9 @@ impl NdoSmc {
         let gains = self.config.tracking_gains();
         self.nominal.advance(self.time, h, &reference, &gains)?;
         self.held_u = applied;
+        if h.to_bits() != self.last_step.to_bits() {
+            self.bandwidth = self.bandwidth_at(h);
+        }
         self.last_step = h;
         self.applied.push(AppliedInterval {
             start: self.time,
@@ -484,6 +636,20 @@ impl NdoSmc {
     /// The input held over the last completed step (`[0, 0, 0, m*g]` before any step).
     pub fn held_input(&self) -> [f64; 4] {
         self.held_u
+    }
+
+    /// The largest crossover of the actual-system loop at the last step
+    /// ([`loop_bandwidth`]); infinite before the first step.
+    pub fn bandwidth(&self) -> f64 {
+        self.bandwidth
+    }
+
+    fn bandwidth_at(&self, step: f64) -> f64 {
+        if step > 0.0 {
+            loop_bandwidth(step, self.config.latency_margin, self.config.actuator_lag)
+        } else {
+            f64::INFINITY
+        }
     }
 
     /// The applied commands remembered for the prediction.
@@ -549,6 +715,7 @@ impl NdoSmc {
             return (latest.sample, age);
         }
         let airframe = &self.config.airframe;
+        let matched = self.matched_estimate();
         let mut x = *as_array(&latest.sample);
         let mut from = taken;
         for interval in &intervals[first..] {
@@ -563,7 +730,7 @@ impl NdoSmc {
             let (drift, gain) = (airframe.drift(&state), airframe.input_gain(&state));
             for i in 0..N_CHANNELS {
                 let (p, r) = (position_index(i), rate_index(i));
-                let accel = drift[i] + gain[i] * interval.u[i];
+                let accel = drift[i] + gain[i] * interval.u[i] + matched[i];
                 x[p] += horizon * (x[r] + d_hat[i]) + 0.5 * horizon * horizon * accel;
                 x[r] += horizon * accel;
             }
@@ -649,11 +816,21 @@ impl NdoSmc {
         };
         let mut delta = [0.0; 4];
         let mut equivalent = [0.0; 4];
+        let (matched, d_rate) = (self.matched_estimate(), self.d_hat_rate());
+        // The surface slope within the loop's bandwidth (a third of the crossover).
+        let slope_limit = if self.last_step > 0.0 {
+            self.bandwidth() / 3.0
+        } else {
+            f64::INFINITY
+        };
         for i in 0..N_CHANNELS {
             let (p, r) = (position_index(i), rate_index(i));
+            let c = config.c[i].min(slope_limit);
             let rate_error = x[r] + d_hat[i] - rate[i];
-            delta[i] = config.c[i] * (x[p] - position[i]) + rate_error;
-            equivalent[i] = accel[i] - drift[i] - config.c[i] * rate_error;
+            delta[i] = c * (x[p] - position[i]) + rate_error;
+            // d_hat' feeds forward the acceleration a changing kinematic disturbance asks
+            // for (without it delta settles at d'/lambda).
+            equivalent[i] = accel[i] - drift[i] - c * rate_error - matched[i] - d_rate[i];
         }
         let disturbance_term: [f64; 4] = std::array::from_fn(|i| match config.mode {
             Mode::Ndosmc => (config.c[i] + config.h[i]) * config.bounds.observer_error[i],
@@ -666,7 +843,13 @@ impl NdoSmc {
             .gain(&from_array(*x), &equivalent, &disturbance_term);
         // Unknown before the first step, when plant and nominal model still coincide.
         let gain_cap = if self.last_step > 0.0 {
-            config.sampled_gain_limit / self.last_step
+            let sampled = if config.sampled_gain_limit > 0.0 {
+                config.sampled_gain_limit / self.last_step
+            } else {
+                f64::INFINITY
+            };
+            let cap = sampled.min(2.0 / 3.0 * self.bandwidth());
+            if cap.is_finite() { cap } else { 0.0 }
         } else {
             0.0
         };
@@ -726,6 +909,10 @@ impl NdoSmc {
             w.value(interval.end);
             w.values(&interval.u);
         }
+        w.values(&self.matched);
+        w.values(&self.matched_before);
+        w.values(&self.d_hat_rate);
+        w.values(&self.d_hat_rate_before);
     }
 
     /// Rebuilds a controller from the whole of `data` as written by [`Self::save`].
@@ -763,6 +950,7 @@ impl NdoSmc {
         controller.external_reference = Reference::External { time, sample };
         controller.held_u = r.array()?;
         controller.last_step = r.value()?;
+        controller.bandwidth = controller.bandwidth_at(controller.last_step);
         let len = usize::try_from(r.index()?)
             .ok()
             .filter(|&n| n <= APPLIED_HISTORY)
@@ -775,6 +963,10 @@ impl NdoSmc {
                 u: r.array()?,
             };
         }
+        controller.matched = r.array()?;
+        controller.matched_before = r.array()?;
+        controller.d_hat_rate = r.array()?;
+        controller.d_hat_rate_before = r.array()?;
         if r.remaining() != 0 {
             return Err(ControlError::CorruptState("trailing data"));
         }
@@ -817,6 +1009,9 @@ fn write_config(w: &mut Writer<'_>, c: &ControllerConfig) {
     w.flag(c.use_external_reference);
     w.value(f64::from(c.output_timing.value()));
     w.value(c.measurement_delay);
+    w.value(c.latency_margin);
+    w.value(c.actuator_lag);
+    w.value(c.matched_gain);
 }
 
 fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
@@ -862,6 +1057,9 @@ fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
         output_timing: OutputTiming::from_value(r.index()?)
             .ok_or(ControlError::CorruptState("output timing"))?,
         measurement_delay: r.value()?,
+        latency_margin: r.value()?,
+        actuator_lag: r.value()?,
+        matched_gain: r.value()?,
     })
 }
 

@@ -54,6 +54,7 @@ class EnvelopeConfig:
     stop: float = 20.0
     plant_fmu: str | None = None
     controller_fmu: str | None = None
+    #: controller parameters set at every point (on top of the grid's)
     extra: Mapping[str, Any] = field(default_factory=dict)
 
 
@@ -79,6 +80,7 @@ def _points(config: EnvelopeConfig) -> list[dict[str, Any]]:
             "stop": config.stop,
             "plant_fmu": config.plant_fmu,
             "controller_fmu": config.controller_fmu,
+            "controller_extra": dict(config.extra),
         }
         for mode, scenario, order, step, latency, mass, inertia in grid
     ]
@@ -108,11 +110,16 @@ def _parameters(point: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, Any
         "mode": mode,
         "actuation": metadata.enumeration_of(ctrl_info, "actuation")["thrust"],
         "rotor_speed_max": w_max,
+        # The rotors' data sheet, as the plant's: the same names on both FMUs.
+        "motor_tau_up": MOTOR_LAG[0],
+        "motor_tau_down": MOTOR_LAG[1],
     }
     if point["scenario"] == "takeoff":
         # A 2 m step set-point from the ground, attitude held level, no disturbance.
         plant.update({"dist_enabled": False})
         controller.update({"use_external_reference": True, "z_ref_ext": TAKEOFF_HEIGHT})
+    # Controller parameters the whole grid shares (e.g. a candidate tuning).
+    controller.update(point.get("controller_extra") or {})
     return plant, controller, float(p["thrust_factor"]) * w_max * w_max
 
 

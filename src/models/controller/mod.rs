@@ -42,6 +42,9 @@ pub struct ControllerFmu {
     actuated: Actuated,
     /// The axes of the measured inputs and the external reference.
     frame: Frame,
+    /// The rotor speeds the motor model expects (rad/s), for rotor-level actuation: what
+    /// the rotors give lags what they are told when the motors have a time constant.
+    rotor_speed_estimate: [f64; 4],
 }
 
 /// The measurement in the paper's z-up axes: NED/FRD is the 180 degree rotation about x, so
@@ -205,6 +208,47 @@ impl ControllerFmu {
     pub fn actuated(&self) -> &Actuated {
         &self.actuated
     }
+
+    /// The rotor speeds the current command asks for (rad/s; zeros without rotors).
+    fn commanded_speeds(&self) -> [f64; 4] {
+        match self.mixer {
+            Some(_) => self
+                .actuated
+                .rotor_cmd
+                .map(|cmd| self.rotors.command.target_speed(cmd)),
+            None => [0.0; 4],
+        }
+    }
+
+    /// What the rotors give over a step of `step` s from the estimated speeds when told
+    /// `actuated` (whose wrench is `u`): the mean generalised input over the step (Simpson's
+    /// rule on the thrusts of the motor model's exact speeds) and the speeds at its end.
+    /// Without rotors, or with ideal motors, that is `u` itself.
+    fn rotor_response(&self, u: &[f64; 4], actuated: &Actuated, step: f64) -> ([f64; 4], [f64; 4]) {
+        let motor = &self.rotors.motor;
+        let Some(mixer) = &self.mixer else {
+            return (*u, self.rotor_speed_estimate);
+        };
+        let targets = actuated
+            .rotor_cmd
+            .map(|cmd| self.rotors.command.target_speed(cmd));
+        if motor.tau_up <= 0.0 && motor.tau_down <= 0.0 {
+            return (*u, targets);
+        }
+        let w0 = self.rotor_speed_estimate;
+        let mid = self.rotors.speeds_after(&w0, &targets, 0.5 * step);
+        let end = self.rotors.speeds_after(&w0, &targets, step);
+        let (f0, fm, f1) = (
+            mixer.thrusts_of_speeds(&w0),
+            mixer.thrusts_of_speeds(&mid),
+            mixer.thrusts_of_speeds(&end),
+        );
+        let mean: [f64; 4] = std::array::from_fn(|i| (f0[i] + 4.0 * fm[i] + f1[i]) / 6.0);
+        let applied = mixer
+            .wrench_from_thrusts(&mean)
+            .to_generalized(self.config.airframe.l);
+        (applied, end)
+    }
 }
 
 impl Model for ControllerFmu {
@@ -224,18 +268,32 @@ impl Model for ControllerFmu {
             mixer: None,
             actuated: Actuated::default(),
             frame: Frame::ZUp,
+            rotor_speed_estimate: [0.0; 4],
         }
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         self.mixer = self.actuator_stage()?;
-        let mut controller = NdoSmc::new(self.config).map_err(|e| e.to_string())?;
+        self.rotors.motor.validate()?;
+        let motor = &self.rotors.motor;
+        let config = ControllerConfig {
+            actuator_lag: if self.mixer.is_some() {
+                motor.tau_up.max(motor.tau_down)
+            } else {
+                0.0
+            },
+            ..self.config
+        };
+        let mut controller = NdoSmc::new(config).map_err(|e| e.to_string())?;
         controller
             .initialize(start_time, &measurement_in_z_up(self.frame, &self.measured))
             .map_err(|e| e.to_string())?;
         self.push_inputs(&mut controller);
         self.controller = Some(controller);
-        self.update_outputs(start_time)
+        self.update_outputs(start_time)?;
+        // The rotors start at the speeds of the first command (no lag before the start).
+        self.rotor_speed_estimate = self.commanded_speeds();
+        Ok(())
     }
 
     fn update_outputs(&mut self, time: f64) -> Result<(), String> {
@@ -244,16 +302,19 @@ impl Model for ControllerFmu {
     }
 
     fn do_step(&mut self, time: f64, step: f64) -> Result<(), StepError> {
-        // What is applied over the step is what a read now returns, read or not.
-        let (output, _) = self.law_at(time).map_err(StepError::Error)?;
+        // What is commanded over the step is what a read now returns, read or not.
+        let (output, actuated) = self.law_at(time).map_err(StepError::Error)?;
+        let (applied, speeds) = self.rotor_response(&output.u, &actuated, step);
         let mut controller = self
             .controller
             .take()
             .ok_or_else(|| StepError::Error("the controller is not initialized".to_string()))?;
         self.push_inputs(&mut controller);
-        let result = controller.advance(time, step, output.u);
+        let result = controller.advance(time, step, applied);
         self.controller = Some(controller);
-        result.map_err(|e| StepError::Discard(format!("the controller cannot advance: {e}")))
+        result.map_err(|e| StepError::Discard(format!("the controller cannot advance: {e}")))?;
+        self.rotor_speed_estimate = speeds;
+        Ok(())
     }
 
     fn save(&self, out: &mut StateWriter) {
@@ -279,6 +340,7 @@ impl Model for ControllerFmu {
         out.f64s(&a.rotor_cmd);
         out.f64(a.thrust);
         out.f64s(&a.moment);
+        out.f64s(&self.rotor_speed_estimate);
     }
 
     fn load(&mut self, input: &mut StateReader<'_>) -> Result<(), String> {
@@ -310,6 +372,7 @@ impl Model for ControllerFmu {
         input.f64s(&mut a.rotor_cmd)?;
         a.thrust = input.f64()?;
         input.f64s(&mut a.moment)?;
+        input.f64s(&mut self.rotor_speed_estimate)?;
         // The mixer follows from the restored parameters.
         self.mixer = if self.controller.is_some() {
             self.actuator_stage()?

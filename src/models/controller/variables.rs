@@ -164,6 +164,17 @@ crate::fmu_variables! {
         /// over which they are predicted too; 0 if unknown (never needed for stability)
         measurement_delay: parameter Real unit("s") start(0.0) range(0.0, 0.1)
             => { config.measurement_delay };
+        /// Samples of measurement latency the actual-system gains are limited for without
+        /// knowing of them (the loop-bandwidth rule, docs/CONTROLLER.md); 0 if the plant has
+        /// none
+        latency_margin: parameter Real unit("1") start(2.0) range(0.0, 100.0)
+            => { config.latency_margin };
+        /// Gain of the matched-disturbance observer (mode ndosmc): the rate acceleration the
+        /// nominal model misses with the applied command (mass and inertia mismatch, a weak
+        /// rotor), filtered and cancelled in the law; limited to half the loop bandwidth
+        /// (0: off, the paper's law)
+        matched_observer_gain: parameter Real unit("1/s") start(20.0) range(0.0, INF)
+            => { config.matched_gain };
         /// Surface slope c of s = c*e + e' and delta = c*zeta + zeta'
         c[4]: parameter Real unit("1/s") start(50.0) range(POSITIVE, INF) each(CHANNELS)
             => { config.c };
@@ -253,6 +264,12 @@ crate::fmu_variables! {
         pwm_min: parameter Real unit("us") start(1000.0) range(0.0, INF) => { rotors.command.pwm_min };
         /// PWM pulse width of full throttle
         pwm_max: parameter Real unit("us") start(2000.0) range(0.0, INF) => { rotors.command.pwm_max };
+        /// Motor time constant while speeding up, as the plant's (0: ideal motor); the law
+        /// estimates the rotor speeds with it and limits its gains for it
+        motor_tau_up: parameter Real unit("s") start(0.0) range(0.0, 10.0) => { rotors.motor.tau_up };
+        /// Motor time constant while slowing down, as the plant's (0: ideal motor)
+        motor_tau_down: parameter Real unit("s") start(0.0) range(0.0, 10.0)
+            => { rotors.motor.tau_down };
         /// Largest (lambda + K/width)*T for a communication step T; above it both gains are
         /// scaled down so that the sampled loop stays stable (0: no limit)
         sampled_gain_limit: parameter Real unit("1") start(1.0) range(0.0, INF)
