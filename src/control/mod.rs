@@ -14,6 +14,7 @@ pub mod ndosmc;
 pub mod nominal;
 pub mod observer;
 pub mod reference;
+pub mod shaper;
 mod serial;
 pub mod smc;
 

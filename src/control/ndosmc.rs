@@ -32,6 +32,7 @@ use super::modes::{Mode, OutputTiming, SwitchingLaw};
 use super::nominal::NominalModel;
 use super::observer::{DisturbanceObserver, ObserverPoint};
 use super::reference::{Reference, ReferenceSample};
+use super::shaper::{Shaper, ShaperLimits};
 use super::serial::{Reader, Writer};
 use super::smc::{
     GainSchedule, TrackingGains, UncertaintyBounds, checked_input_gain, loop_bandwidth,
@@ -64,7 +65,7 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 const SERIAL_VERSION: f64 = 2.0;
 
 /// Number of `f64`s [`NdoSmc::save`] appends (fixed for a format version).
-pub const SERIALIZED_LEN: usize = 539;
+pub const SERIALIZED_LEN: usize = 560;
 
 /// Every parameter of the controller; per-channel arrays are ordered roll, pitch, yaw,
 /// altitude.
@@ -120,6 +121,11 @@ pub struct ControllerConfig {
     /// mismatch, a weak rotor), low-pass filtered and cancelled in the law. Limited to half
     /// the loop's bandwidth; 0 disables it (the paper's law).
     pub matched_gain: f64,
+    /// Shape the reference ([`super::shaper`]) from the vehicle's initial state, so that
+    /// the nominal model asks only for what the limits allow; `false` is the paper's law.
+    pub reference_shaper: bool,
+    /// The shaper's speed and limits.
+    pub shaper: ShaperLimits,
 }
 
 impl Default for ControllerConfig {
@@ -152,6 +158,12 @@ impl Default for ControllerConfig {
             latency_margin: 2.0,
             actuator_lag: 0.0,
             matched_gain: 20.0,
+            reference_shaper: true,
+            shaper: ShaperLimits {
+                frequency: [4.0, 4.0, 4.0, 1.7],
+                rate_max: [3.0, 3.0, 3.0, 2.0],
+                accel_max: [30.0, 30.0, 30.0, 5.0],
+            },
         }
     }
 }
@@ -180,6 +192,7 @@ impl ControllerConfig {
             // of the same instant.
             output_timing: OutputTiming::Feedthrough,
             matched_gain: 0.0,
+            reference_shaper: false,
             ..Self::default()
         }
     }
@@ -231,6 +244,11 @@ impl ControllerConfig {
             if !(value.is_finite() && value >= 0.0) {
                 return Err(ControlError::InvalidConfig(name));
             }
+        }
+        if !self.shaper.is_valid() {
+            return Err(ControlError::InvalidConfig(
+                "shaper frequency, rate and acceleration limits (finite, > 0)",
+            ));
         }
         GainSchedule::new(&self.airframe, &self.bounds).map(|_| ())
     }
@@ -309,7 +327,7 @@ impl AppliedHistory {
     /// The time-weighted mean command over `[from, to]`, if the history covers it.
     pub fn mean_over(&self, from: f64, to: f64) -> Option<[f64; 4]> {
         let span = to - from;
-        if !(span > 0.0) {
+        if span.is_nan() || span <= 0.0 {
             return None;
         }
         let tolerance = TIME_TOLERANCE * (1.0 + to.abs());
@@ -355,6 +373,8 @@ pub struct NdoSmc {
     /// (the observer's anchor), per channel (rad/s2; m/s2).
     matched: [f64; 4],
     matched_before: [f64; 4],
+    /// The shaped reference's state (used when `reference_shaper`).
+    shaper: Shaper,
     /// The rate of change of `d_hat`, filtered like the matched estimate, after the latest
     /// sample and after the one before: the law's feed-forward of `d_hat'`.
     d_hat_rate: [f64; 4],
@@ -386,6 +406,7 @@ impl NdoSmc {
             applied: AppliedHistory::default(),
             matched: [0.0; 4],
             matched_before: [0.0; 4],
+            shaper: Shaper::default(),
             d_hat_rate: [0.0; 4],
             d_hat_rate_before: [0.0; 4],
         })
@@ -422,6 +443,11 @@ impl NdoSmc {
         self.matched_before = [0.0; 4];
         self.d_hat_rate = [0.0; 4];
         self.d_hat_rate_before = [0.0; 4];
+        let x = as_array(measured);
+        self.shaper = Shaper::at(
+            std::array::from_fn(|i| x[position_index(i)]),
+            std::array::from_fn(|i| x[rate_index(i)]),
+        );
     }
 
     /// Stores the latest measured plant state (consumed by [`Self::observe`]).
@@ -595,9 +621,14 @@ impl NdoSmc {
             self.time = time;
             return Err(e);
         }
-        let reference = self.reference();
+        let reference = self.reference_over(h);
         let gains = self.config.tracking_gains();
         self.nominal.advance(self.time, h, &reference, &gains)?;
+        if let Reference::External { sample, .. } = &reference {
+            if self.config.reference_shaper {
+                self.shaper.advance(sample, h);
+            }
+        }
         self.held_u = applied;
         if h.to_bits() != self.last_step.to_bits() {
             self.bandwidth = self.bandwidth_at(h);
@@ -669,11 +700,23 @@ impl NdoSmc {
         }
     }
 
-    fn reference(&self) -> Reference {
-        if self.config.use_external_reference {
+    /// The reference the law tracks now, the shaped one when `reference_shaper` (its
+    /// acceleration held over a step of `step`).
+    fn reference_over(&self, step: f64) -> Reference {
+        let raw = if self.config.use_external_reference {
             self.external_reference
         } else {
             Reference::Paper
+        };
+        if self.config.reference_shaper {
+            Reference::External {
+                time: self.time,
+                sample: self
+                    .shaper
+                    .sample(&raw.at(self.time), &self.config.shaper, step),
+            }
+        } else {
+            raw
         }
     }
 
@@ -743,7 +786,8 @@ impl NdoSmc {
 
     fn compute_output(&self) -> Result<ControlOutput, ControlError> {
         let config = &self.config;
-        let reference_model = self.reference();
+        // The step the output is held over is the last one (the same in a fixed-step run).
+        let reference_model = self.reference_over(self.last_step);
         let reference = reference_model.at(self.time);
         if !reference.is_finite() {
             return Err(ControlError::NonFinite("reference"));
@@ -913,6 +957,8 @@ impl NdoSmc {
         w.values(&self.matched_before);
         w.values(&self.d_hat_rate);
         w.values(&self.d_hat_rate_before);
+        w.values(&self.shaper.value);
+        w.values(&self.shaper.rate);
     }
 
     /// Rebuilds a controller from the whole of `data` as written by [`Self::save`].
@@ -967,6 +1013,10 @@ impl NdoSmc {
         controller.matched_before = r.array()?;
         controller.d_hat_rate = r.array()?;
         controller.d_hat_rate_before = r.array()?;
+        controller.shaper = Shaper {
+            value: r.array()?,
+            rate: r.array()?,
+        };
         if r.remaining() != 0 {
             return Err(ControlError::CorruptState("trailing data"));
         }
@@ -1012,6 +1062,10 @@ fn write_config(w: &mut Writer<'_>, c: &ControllerConfig) {
     w.value(c.latency_margin);
     w.value(c.actuator_lag);
     w.value(c.matched_gain);
+    w.flag(c.reference_shaper);
+    w.values(&c.shaper.frequency);
+    w.values(&c.shaper.rate_max);
+    w.values(&c.shaper.accel_max);
 }
 
 fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
@@ -1060,6 +1114,12 @@ fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
         latency_margin: r.value()?,
         actuator_lag: r.value()?,
         matched_gain: r.value()?,
+        reference_shaper: r.flag()?,
+        shaper: ShaperLimits {
+            frequency: r.array()?,
+            rate_max: r.array()?,
+            accel_max: r.array()?,
+        },
     })
 }
 
@@ -1415,6 +1475,10 @@ mod tests {
                 x[position_index(i)]
             );
         }
-        assert_eq!(c.output(c.time()).unwrap().reference, target);
+        // The reference in use is the shaped one, which has reached the set-point.
+        let in_use = c.output(c.time()).unwrap().reference;
+        for i in 0..4 {
+            assert!((in_use.value[i] - target.value[i]).abs() < 1e-4, "{in_use:?}");
+        }
     }
 }

@@ -294,6 +294,39 @@ impl GainSchedule {
     }
 }
 
+/// The largest crossover frequency `w` (rad/s) that the actual-system loop may have with a
+/// communication step `step` (s), `latency_margin` samples of measurement delay it does not
+/// know of, and an actuator lag `actuator_lag` (s, first order).
+///
+/// Each channel is a double integrator under a PD law (`delta = c*e + e'`, reaching gain
+/// `lambda`): its crossover is about `c + lambda`, where the PD leads by about 77 degrees
+/// when `c = w/3` and `lambda = 2w/3`. The loop delay `D = step*(1/2 + latency_margin)` (the
+/// hold, and the latency; the step's own delay is predicted away) and the lag cost
+/// `w*D + atan(w*tau)` of phase. The rule keeps that cost at most 1 rad at *twice* the
+/// crossover, so that a plant inertia half the nominal one (which doubles the crossover)
+/// still leaves about 15 degrees of margin. 0 or a non-finite step: no limit (infinity).
+pub fn loop_bandwidth(step: f64, latency_margin: f64, actuator_lag: f64) -> f64 {
+    let delay = step * (0.5 + latency_margin.max(0.0));
+    let tau = actuator_lag.max(0.0);
+    if !(delay.is_finite() && tau.is_finite()) || (delay <= 0.0 && tau <= 0.0) {
+        return f64::INFINITY;
+    }
+    let cost = |w: f64| 2.0 * w * delay + (2.0 * w * tau).atan();
+    // Without a delay the lag alone costs less than pi/2: the cost is monotonic, so bisect.
+    let (mut lo, mut hi) = (0.0, 1.0);
+    while cost(hi) < 1.0 {
+        hi *= 2.0;
+        if hi > 1e9 {
+            return f64::INFINITY;
+        }
+    }
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if cost(mid) < 1.0 { lo = mid } else { hi = mid }
+    }
+    lo
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -491,37 +524,4 @@ mod tests {
             .is_err()
         );
     }
-}
-
-/// The largest crossover frequency `w` (rad/s) that the actual-system loop may have with a
-/// communication step `step` (s), `latency_margin` samples of measurement delay it does not
-/// know of, and an actuator lag `actuator_lag` (s, first order).
-///
-/// Each channel is a double integrator under a PD law (`delta = c*e + e'`, reaching gain
-/// `lambda`): its crossover is about `c + lambda`, where the PD leads by about 77 degrees
-/// when `c = w/3` and `lambda = 2w/3`. The loop delay `D = step*(1/2 + latency_margin)` (the
-/// hold, and the latency; the step's own delay is predicted away) and the lag cost
-/// `w*D + atan(w*tau)` of phase. The rule keeps that cost at most 1 rad at *twice* the
-/// crossover, so that a plant inertia half the nominal one (which doubles the crossover)
-/// still leaves about 15 degrees of margin. 0 or a non-finite step: no limit (infinity).
-pub fn loop_bandwidth(step: f64, latency_margin: f64, actuator_lag: f64) -> f64 {
-    let delay = step * (0.5 + latency_margin.max(0.0));
-    let tau = actuator_lag.max(0.0);
-    if !(delay.is_finite() && tau.is_finite()) || (delay <= 0.0 && tau <= 0.0) {
-        return f64::INFINITY;
-    }
-    let cost = |w: f64| 2.0 * w * delay + (2.0 * w * tau).atan();
-    // Without a delay the lag alone costs less than pi/2: the cost is monotonic, so bisect.
-    let (mut lo, mut hi) = (0.0, 1.0);
-    while cost(hi) < 1.0 {
-        hi *= 2.0;
-        if hi > 1e9 {
-            return f64::INFINITY;
-        }
-    }
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        if cost(mid) < 1.0 { lo = mid } else { hi = mid }
-    }
-    lo
 }

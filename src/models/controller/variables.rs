@@ -151,6 +151,21 @@ crate::fmu_variables! {
             => { config.switching };
         /// Track the reference inputs *_ref_ext instead of the paper's reference
         use_external_reference: parameter Boolean start(false) => { config.use_external_reference };
+        /// Shape the reference from the vehicle's initial state within the shaper's rate and
+        /// acceleration limits (step set-points settle without overshoot); false: the paper's
+        /// law, which tracks the raw reference
+        reference_shaper: parameter Boolean start(true) => { config.reference_shaper };
+        /// Shaper speed w: the shaped reference settles critically damped at 2w
+        shaper_frequency[4]: parameter Real unit("rad/s") starts(4.0, 4.0, 4.0, 1.7)
+            range(POSITIVE, INF) each(CHANNELS) => { config.shaper.frequency };
+        /// Largest rate of the shaped reference
+        shaper_rate_max[4]: parameter Real units("rad/s", "rad/s", "rad/s", "m/s")
+            starts(3.0, 3.0, 3.0, 2.0) range(POSITIVE, INF) each(CHANNELS)
+            => { config.shaper.rate_max };
+        /// Largest acceleration of the shaped reference
+        shaper_accel_max[4]: parameter Real units("rad/s2", "rad/s2", "rad/s2", "m/s2")
+            starts(30.0, 30.0, 30.0, 5.0) range(POSITIVE, INF) each(CHANNELS)
+            => { config.shaper.accel_max };
         /// When the measurement is older than the controller time (Jacobi masters), predict it
         /// forward by its age
         predict_stale_samples: parameter Boolean start(true) => { config.predict_stale_samples };
