@@ -14,8 +14,8 @@ pub mod ndosmc;
 pub mod nominal;
 pub mod observer;
 pub mod reference;
-pub mod shaper;
 mod serial;
+pub mod shaper;
 pub mod smc;
 
 pub use modes::{Mode, SwitchingLaw};

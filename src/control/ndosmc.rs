@@ -32,8 +32,8 @@ use super::modes::{Mode, OutputTiming, SwitchingLaw};
 use super::nominal::NominalModel;
 use super::observer::{DisturbanceObserver, ObserverPoint};
 use super::reference::{Reference, ReferenceSample};
-use super::shaper::{Shaper, ShaperLimits};
 use super::serial::{Reader, Writer};
+use super::shaper::{Shaper, ShaperLimits};
 use super::smc::{
     GainSchedule, TrackingGains, UncertaintyBounds, checked_input_gain, loop_bandwidth,
     reaching_term,
@@ -667,6 +667,11 @@ impl NdoSmc {
     /// The input held over the last completed step (`[0, 0, 0, m*g]` before any step).
     pub fn held_input(&self) -> [f64; 4] {
         self.held_u
+    }
+
+    /// The last step's size (s; 0 before the first step).
+    pub fn last_step(&self) -> f64 {
+        self.last_step
     }
 
     /// The largest crossover of the actual-system loop at the last step
@@ -1478,7 +1483,10 @@ mod tests {
         // The reference in use is the shaped one, which has reached the set-point.
         let in_use = c.output(c.time()).unwrap().reference;
         for i in 0..4 {
-            assert!((in_use.value[i] - target.value[i]).abs() < 1e-4, "{in_use:?}");
+            assert!(
+                (in_use.value[i] - target.value[i]).abs() < 1e-4,
+                "{in_use:?}"
+            );
         }
     }
 }

@@ -58,7 +58,12 @@ impl Shaper {
 
     /// The shaped reference now, towards `raw`, with the acceleration held over the next
     /// `step` s (`step = 0`: no step known yet, the rate limit is not looked ahead).
-    pub fn sample(&self, raw: &ReferenceSample, limits: &ShaperLimits, step: f64) -> ReferenceSample {
+    pub fn sample(
+        &self,
+        raw: &ReferenceSample,
+        limits: &ShaperLimits,
+        step: f64,
+    ) -> ReferenceSample {
         let mut accel = [0.0; 4];
         for i in 0..N_CHANNELS {
             let (w, v_max, a_max) = (limits.frequency[i], limits.rate_max[i], limits.accel_max[i]);
@@ -68,7 +73,8 @@ impl Shaper {
             let mut a = (raw.accel[i] + 4.0 * w * (v_des - self.rate[i])).clamp(-a_max, a_max);
             if step > 0.0 {
                 // The rate at the end of the step within the limit.
-                let v_end = (self.rate[i] + step * a).clamp(-v_max.max(raw.rate[i].abs()), v_max.max(raw.rate[i].abs()));
+                let v_end = (self.rate[i] + step * a)
+                    .clamp(-v_max.max(raw.rate[i].abs()), v_max.max(raw.rate[i].abs()));
                 a = ((v_end - self.rate[i]) / step).clamp(-a_max, a_max);
             }
             accel[i] = a;
@@ -99,7 +105,11 @@ mod tests {
         accel_max: [5.0; 4],
     };
 
-    fn fly(raw: impl Fn(f64) -> ReferenceSample, seconds: f64, h: f64) -> Vec<(f64, ReferenceSample)> {
+    fn fly(
+        raw: impl Fn(f64) -> ReferenceSample,
+        seconds: f64,
+        h: f64,
+    ) -> Vec<(f64, ReferenceSample)> {
         let mut shaper = Shaper::at([0.0; 4], [0.0; 4]);
         let mut out = Vec::new();
         let n = (seconds / h).round() as usize;
@@ -126,12 +136,20 @@ mod tests {
                     assert!(s.rate[i].abs() <= LIMITS.rate_max[i] + 1e-12);
                     assert!(s.accel[i].abs() <= LIMITS.accel_max[i] + 1e-12);
                     // No overshoot: the value never passes the target.
-                    assert!(s.value[i] * target[i].signum() <= target[i].abs() + 1e-12, "{i}: {}", s.value[i]);
+                    assert!(
+                        s.value[i] * target[i].signum() <= target[i].abs() + 1e-12,
+                        "{i}: {}",
+                        s.value[i]
+                    );
                 }
             }
             let last = path.last().unwrap().1;
             for i in 0..4 {
-                assert!((last.value[i] - target[i]).abs() < 1e-3 * target[i].abs(), "{i}: {}", last.value[i]);
+                assert!(
+                    (last.value[i] - target[i]).abs() < 1e-3 * target[i].abs(),
+                    "{i}: {}",
+                    last.value[i]
+                );
             }
         }
     }
@@ -148,7 +166,11 @@ mod tests {
         let r = wave(*t);
         for i in 0..4 {
             // Holding the acceleration over a 1 ms step lags by about h*jerk/(4w).
-            assert!((last.value[i] - r.value[i]).abs() < 1e-6, "{}", last.value[i] - r.value[i]);
+            assert!(
+                (last.value[i] - r.value[i]).abs() < 1e-6,
+                "{}",
+                last.value[i] - r.value[i]
+            );
             assert!((last.rate[i] - r.rate[i]).abs() < 2e-5);
         }
     }

@@ -302,19 +302,22 @@ impl GainSchedule {
 /// `lambda`): its crossover is about `c + lambda`, where the PD leads by about 77 degrees
 /// when `c = w/3` and `lambda = 2w/3`. The loop delay `D = step*(1/2 + latency_margin)` (the
 /// hold, and the latency; the step's own delay is predicted away) and the lag cost
-/// `w*D + atan(w*tau)` of phase. The rule keeps that cost at most 1 rad at *twice* the
+/// `w*D + atan(w*tau)` of phase. The rule keeps that cost at most 0.85 rad at *twice* the
 /// crossover, so that a plant inertia half the nominal one (which doubles the crossover)
-/// still leaves about 15 degrees of margin. 0 or a non-finite step: no limit (infinity).
+/// still leaves about 25 degrees of margin (1 rad was measured to oscillate at a 10 ms step
+/// with 2 samples of latency and half the inertia: the motors' saturation and the sampled
+/// law cost more phase than the first-order picture). 0 or a non-finite step: no limit.
 pub fn loop_bandwidth(step: f64, latency_margin: f64, actuator_lag: f64) -> f64 {
     let delay = step * (0.5 + latency_margin.max(0.0));
     let tau = actuator_lag.max(0.0);
     if !(delay.is_finite() && tau.is_finite()) || (delay <= 0.0 && tau <= 0.0) {
         return f64::INFINITY;
     }
+    const BUDGET: f64 = 0.85;
     let cost = |w: f64| 2.0 * w * delay + (2.0 * w * tau).atan();
     // Without a delay the lag alone costs less than pi/2: the cost is monotonic, so bisect.
     let (mut lo, mut hi) = (0.0, 1.0);
-    while cost(hi) < 1.0 {
+    while cost(hi) < BUDGET {
         hi *= 2.0;
         if hi > 1e9 {
             return f64::INFINITY;
@@ -322,7 +325,11 @@ pub fn loop_bandwidth(step: f64, latency_margin: f64, actuator_lag: f64) -> f64 
     }
     for _ in 0..60 {
         let mid = 0.5 * (lo + hi);
-        if cost(mid) < 1.0 { lo = mid } else { hi = mid }
+        if cost(mid) < BUDGET {
+            lo = mid
+        } else {
+            hi = mid
+        }
     }
     lo
 }

@@ -570,6 +570,17 @@ impl Motor {
         }
         w_target + (w - w_target) * (-dt / tau).exp()
     }
+
+    /// The target speed that takes a rotor from `w` to `w_next` in `dt` (> 0): the inverse
+    /// of [`Motor::advance`] (unlimited; the caller clamps it to the speed range).
+    pub fn target_reaching(&self, w: f64, w_next: f64, dt: f64) -> f64 {
+        let tau = self.time_constant(w, w_next);
+        if tau <= 0.0 {
+            return w_next;
+        }
+        let decay = (-dt / tau).exp();
+        (w_next - w * decay) / (1.0 - decay)
+    }
 }
 
 /// The yaw reaction (N.m) of accelerating the rotors, `-Jr * d(omega_r)/dt` about body `z`

@@ -45,6 +45,9 @@ pub struct ControllerFmu {
     /// The rotor speeds the motor model expects (rad/s), for rotor-level actuation: what
     /// the rotors give lags what they are told when the motors have a time constant.
     rotor_speed_estimate: [f64; 4],
+    /// The time constant the actuator stage makes the motors respond with (s), by
+    /// commanding ahead of the motor model.
+    motor_tau_target: f64,
 }
 
 /// The measurement in the paper's z-up axes: NED/FRD is the 180 degree rotation about x, so
@@ -181,8 +184,10 @@ impl ControllerFmu {
                 let wanted = Wrench::from_generalized(&output.u, l);
                 let (thrusts, applied) = mixer.allocate_within(&wanted, f_min, f_max);
                 output.u = applied.to_generalized(l);
+                let w = self.rotor_speed_estimate;
+                let speeds: [f64; 4] = std::array::from_fn(|i| self.lead_speed(thrusts[i], w[i]));
                 Actuated {
-                    rotor_cmd: thrusts.map(|f| c.command_for_thrust(f)),
+                    rotor_cmd: speeds.map(|w| c.command_for_speed(w)),
                     thrust: applied.thrust,
                     moment: [applied.mx, applied.my, applied.mz],
                 }
@@ -207,6 +212,29 @@ impl ControllerFmu {
     /// The applied command of the current time.
     pub fn actuated(&self) -> &Actuated {
         &self.actuated
+    }
+
+    /// The motors' slower time constant, and the one the lead makes of it.
+    fn effective_motor_lag(&self) -> f64 {
+        let motor = &self.rotors.motor;
+        let lag = motor.tau_up.max(motor.tau_down);
+        if self.motor_tau_target > 0.0 { lag.min(self.motor_tau_target) } else { lag }
+    }
+
+    /// The rotor speed to command for the mean thrust `f` over the next step, from the
+    /// estimated speed `w`: ahead of the motor model so that the rotor responds with
+    /// `motor_tau_target` instead of its own time constant (within the speed limits).
+    fn lead_speed(&self, f: f64, w: f64) -> f64 {
+        let c = &self.rotors.command;
+        let wanted = (f.max(0.0) / self.rotors.coefficients.thrust).sqrt();
+        let motor = &self.rotors.motor;
+        let step = self.controller.as_ref().map_or(0.0, |c| c.last_step());
+        let target = self.motor_tau_target;
+        if step <= 0.0 || target <= 0.0 || motor.tau_up.max(motor.tau_down) <= target {
+            return wanted;
+        }
+        let next = w + (wanted - w) * -(-step / target).exp_m1();
+        motor.target_reaching(w, next, step).clamp(c.w_min, c.w_max)
     }
 
     /// The rotor speeds the current command asks for (rad/s; zeros without rotors).
@@ -269,16 +297,16 @@ impl Model for ControllerFmu {
             actuated: Actuated::default(),
             frame: Frame::ZUp,
             rotor_speed_estimate: [0.0; 4],
+            motor_tau_target: 0.0,
         }
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         self.mixer = self.actuator_stage()?;
         self.rotors.motor.validate()?;
-        let motor = &self.rotors.motor;
         let config = ControllerConfig {
             actuator_lag: if self.mixer.is_some() {
-                motor.tau_up.max(motor.tau_down)
+                self.effective_motor_lag()
             } else {
                 0.0
             },
@@ -373,6 +401,7 @@ impl Model for ControllerFmu {
         a.thrust = input.f64()?;
         input.f64s(&mut a.moment)?;
         input.f64s(&mut self.rotor_speed_estimate)?;
+        // (motor_tau_target is a parameter, restored by the layer.)
         // The mixer follows from the restored parameters.
         self.mixer = if self.controller.is_some() {
             self.actuator_stage()?

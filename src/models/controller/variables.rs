@@ -285,6 +285,10 @@ crate::fmu_variables! {
         /// Motor time constant while slowing down, as the plant's (0: ideal motor)
         motor_tau_down: parameter Real unit("s") start(0.0) range(0.0, 10.0)
             => { rotors.motor.tau_down };
+        /// Time constant the actuator stage makes the motors respond with, commanding ahead
+        /// of the motor model within the speed limits (0 or at least the motors' own: no lead)
+        motor_tau_target: parameter Real unit("s") start(0.01) range(0.0, 10.0)
+            => { motor_tau_target };
         /// Largest (lambda + K/width)*T for a communication step T; above it both gains are
         /// scaled down so that the sampled loop stays stable (0: no limit)
         sampled_gain_limit: parameter Real unit("1") start(1.0) range(0.0, INF)
