@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{c8ed2c4a-12c3-8deb-5b6e-e7a9e5a798e1}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{57848d4d-74fe-3b6b-67a7-a2a7675d7cce}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NdoSmcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -65,6 +65,24 @@
         <Item name="boundary_layer" value="1" description="The boundary layer sat(sigma/width): linear inside |sigma| &lt; width, sgn outside. A width &lt;= 0 falls back to the sign function."/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="AttitudeInput" description="Which inputs give the attitude (the `attitude_input` parameter).">
+      <Enumeration>
+        <Item name="euler" value="0" description="The Euler angles `phi`, `theta`, `psi` (ZYX)."/>
+        <Item name="quaternion" value="1" description="The unit quaternion `quat_w, quat_x, quat_y, quat_z` of the body frame in the world frame (`frame` says which: z up/FLU or NED/FRD)."/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="RateInput" description="Which inputs give the angular velocity (the `rate_input` parameter).">
+      <Enumeration>
+        <Item name="euler_rates" value="0" description="The Euler-angle rates `dphi`, `dtheta`, `dpsi`."/>
+        <Item name="body_rates" value="1" description="The body rates `body_rate_x, body_rate_y, body_rate_z` (a gyro), turned into Euler-angle rates with the exact kinematics."/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="VelocityInput" description="Which inputs give the vertical velocity (the `velocity_input` parameter).">
+      <Enumeration>
+        <Item name="vertical" value="0" description="The world vertical velocity `dz`."/>
+        <Item name="body" value="1" description="The velocity in body axes `body_velocity_x, body_velocity_y, body_velocity_z`, turned into the world vertical velocity with the attitude."/>
+      </Enumeration>
+    </SimpleType>
     <SimpleType name="OutputTiming" description="When the controller&apos;s output takes in the measurement (the `output_timing` parameter).">
       <Enumeration>
         <Item name="predicted" value="0" description="The output of a communication point is computed at the end of the step that leads to it, from the sample taken in at the step&apos;s start, predicted over the step with the command that was applied: the outputs do not depend on the inputs set since (no direct feedthrough), so every master order (Gauss-Seidel, Jacobi) gives the same loop, and the controller always knows what was applied."/>
@@ -128,511 +146,592 @@
     <ScalarVariable name="dz" valueReference="7" description="Measured vertical velocity state (connect to the plant output dz)" causality="input" variability="continuous">
       <Real unit="m/s" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_ref_ext" valueReference="8" description="External roll reference (used when use_external_reference = true)" causality="input" variability="continuous">
+    <ScalarVariable name="quat_w" valueReference="8" description="Attitude quaternion, scalar part (attitude_input = quaternion; body frame in the world frame of `frame`)" causality="input" variability="continuous">
+      <Real unit="1" min="-2.0" max="2.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="quat_x" valueReference="9" description="Attitude quaternion, x part (attitude_input = quaternion)" causality="input" variability="continuous">
+      <Real unit="1" min="-2.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="quat_y" valueReference="10" description="Attitude quaternion, y part (attitude_input = quaternion)" causality="input" variability="continuous">
+      <Real unit="1" min="-2.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="quat_z" valueReference="11" description="Attitude quaternion, z part (attitude_input = quaternion)" causality="input" variability="continuous">
+      <Real unit="1" min="-2.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body_rate_x" valueReference="12" description="Body rate about body x (a gyro; rate_input = body_rates)" causality="input" variability="continuous">
+      <Real unit="rad/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body_rate_y" valueReference="13" description="Body rate about body y (rate_input = body_rates)" causality="input" variability="continuous">
+      <Real unit="rad/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body_rate_z" valueReference="14" description="Body rate about body z (rate_input = body_rates)" causality="input" variability="continuous">
+      <Real unit="rad/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body_velocity_x" valueReference="15" description="Velocity along body x (velocity_input = body)" causality="input" variability="continuous">
+      <Real unit="m/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body_velocity_y" valueReference="16" description="Velocity along body y (velocity_input = body)" causality="input" variability="continuous">
+      <Real unit="m/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body_velocity_z" valueReference="17" description="Velocity along body z (velocity_input = body)" causality="input" variability="continuous">
+      <Real unit="m/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_ref_ext" valueReference="18" description="External roll reference (used when use_external_reference = true)" causality="input" variability="continuous">
       <Real unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_ref_ext_d" valueReference="9" description="First derivative of the external roll reference" causality="input" variability="continuous">
+    <ScalarVariable name="phi_ref_ext_d" valueReference="19" description="First derivative of the external roll reference" causality="input" variability="continuous">
       <Real unit="rad/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_ref_ext_dd" valueReference="10" description="Second derivative of the external roll reference" causality="input" variability="continuous">
+    <ScalarVariable name="phi_ref_ext_dd" valueReference="20" description="Second derivative of the external roll reference" causality="input" variability="continuous">
       <Real unit="rad/s2" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_ref_ext" valueReference="11" description="External pitch reference (used when use_external_reference = true)" causality="input" variability="continuous">
+    <ScalarVariable name="theta_ref_ext" valueReference="21" description="External pitch reference (used when use_external_reference = true)" causality="input" variability="continuous">
       <Real unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_ref_ext_d" valueReference="12" description="First derivative of the external pitch reference" causality="input" variability="continuous">
+    <ScalarVariable name="theta_ref_ext_d" valueReference="22" description="First derivative of the external pitch reference" causality="input" variability="continuous">
       <Real unit="rad/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_ref_ext_dd" valueReference="13" description="Second derivative of the external pitch reference" causality="input" variability="continuous">
+    <ScalarVariable name="theta_ref_ext_dd" valueReference="23" description="Second derivative of the external pitch reference" causality="input" variability="continuous">
       <Real unit="rad/s2" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_ref_ext" valueReference="14" description="External yaw reference (used when use_external_reference = true)" causality="input" variability="continuous">
+    <ScalarVariable name="psi_ref_ext" valueReference="24" description="External yaw reference (used when use_external_reference = true)" causality="input" variability="continuous">
       <Real unit="rad" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_ref_ext_d" valueReference="15" description="First derivative of the external yaw reference" causality="input" variability="continuous">
+    <ScalarVariable name="psi_ref_ext_d" valueReference="25" description="First derivative of the external yaw reference" causality="input" variability="continuous">
       <Real unit="rad/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_ref_ext_dd" valueReference="16" description="Second derivative of the external yaw reference" causality="input" variability="continuous">
+    <ScalarVariable name="psi_ref_ext_dd" valueReference="26" description="Second derivative of the external yaw reference" causality="input" variability="continuous">
       <Real unit="rad/s2" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="z_ref_ext" valueReference="17" description="External altitude reference (used when use_external_reference = true)" causality="input" variability="continuous">
+    <ScalarVariable name="z_ref_ext" valueReference="27" description="External altitude reference (used when use_external_reference = true)" causality="input" variability="continuous">
       <Real unit="m" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="z_ref_ext_d" valueReference="18" description="First derivative of the external altitude reference" causality="input" variability="continuous">
+    <ScalarVariable name="z_ref_ext_d" valueReference="28" description="First derivative of the external altitude reference" causality="input" variability="continuous">
       <Real unit="m/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="z_ref_ext_dd" valueReference="19" description="Second derivative of the external altitude reference" causality="input" variability="continuous">
+    <ScalarVariable name="z_ref_ext_dd" valueReference="29" description="Second derivative of the external altitude reference" causality="input" variability="continuous">
       <Real unit="m/s2" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="U1" valueReference="20" description="Control input: U1..U3 roll, pitch and yaw (moments l*U), U4 total thrust (roll)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="U1" valueReference="30" description="Control input: U1..U3 roll, pitch and yaw (moments l*U), U4 total thrust (roll)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="U2" valueReference="21" description="Control input: U1..U3 roll, pitch and yaw (moments l*U), U4 total thrust (pitch)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="U2" valueReference="31" description="Control input: U1..U3 roll, pitch and yaw (moments l*U), U4 total thrust (pitch)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="U3" valueReference="22" description="Control input: U1..U3 roll, pitch and yaw (moments l*U), U4 total thrust (yaw)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="U3" valueReference="32" description="Control input: U1..U3 roll, pitch and yaw (moments l*U), U4 total thrust (yaw)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="U4" valueReference="23" description="Control input: U1..U3 roll, pitch and yaw (moments l*U), U4 total thrust (total thrust)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="U4" valueReference="33" description="Control input: U1..U3 roll, pitch and yaw (moments l*U), U4 total thrust (total thrust)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="d_hat1" valueReference="24" description="Observer estimate of the mismatched disturbance d (roll)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_hat1" valueReference="34" description="Observer estimate of the mismatched disturbance d (roll)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="d_hat2" valueReference="25" description="Observer estimate of the mismatched disturbance d (pitch)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_hat2" valueReference="35" description="Observer estimate of the mismatched disturbance d (pitch)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="d_hat3" valueReference="26" description="Observer estimate of the mismatched disturbance d (yaw)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_hat3" valueReference="36" description="Observer estimate of the mismatched disturbance d (yaw)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="d_hat4" valueReference="27" description="Observer estimate of the mismatched disturbance d (altitude)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_hat4" valueReference="37" description="Observer estimate of the mismatched disturbance d (altitude)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_ref" valueReference="28" description="Roll reference in use" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_ref" valueReference="38" description="Roll reference in use" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_ref" valueReference="29" description="Pitch reference in use" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_ref" valueReference="39" description="Pitch reference in use" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_ref" valueReference="30" description="Yaw reference in use" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_ref" valueReference="40" description="Yaw reference in use" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="z_ref" valueReference="31" description="Altitude reference in use" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_ref" valueReference="41" description="Altitude reference in use" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_n" valueReference="32" description="Nominal model: roll angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_n" valueReference="42" description="Nominal model: roll angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="dphi_n" valueReference="33" description="Nominal model: roll rate state" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dphi_n" valueReference="43" description="Nominal model: roll rate state" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_n" valueReference="34" description="Nominal model: pitch angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_n" valueReference="44" description="Nominal model: pitch angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="dtheta_n" valueReference="35" description="Nominal model: pitch rate state" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dtheta_n" valueReference="45" description="Nominal model: pitch rate state" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_n" valueReference="36" description="Nominal model: yaw angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_n" valueReference="46" description="Nominal model: yaw angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="dpsi_n" valueReference="37" description="Nominal model: yaw rate state" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dpsi_n" valueReference="47" description="Nominal model: yaw rate state" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="z_n" valueReference="38" description="Nominal model: altitude" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_n" valueReference="48" description="Nominal model: altitude" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dz_n" valueReference="39" description="Nominal model: vertical velocity state" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dz_n" valueReference="49" description="Nominal model: vertical velocity state" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="s1" valueReference="40" description="Nominal sliding variable s = c*e + e&apos; (roll)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s1" valueReference="50" description="Nominal sliding variable s = c*e + e&apos; (roll)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="s2" valueReference="41" description="Nominal sliding variable s = c*e + e&apos; (pitch)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s2" valueReference="51" description="Nominal sliding variable s = c*e + e&apos; (pitch)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="s3" valueReference="42" description="Nominal sliding variable s = c*e + e&apos; (yaw)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s3" valueReference="52" description="Nominal sliding variable s = c*e + e&apos; (yaw)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="s4" valueReference="43" description="Nominal sliding variable s = c*e + e&apos; (altitude)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s4" valueReference="53" description="Nominal sliding variable s = c*e + e&apos; (altitude)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="delta1" valueReference="44" description="Actual-system sliding variable delta (traditional SMC: its surface on the plant) (roll)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="delta1" valueReference="54" description="Actual-system sliding variable delta (traditional SMC: its surface on the plant) (roll)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="delta2" valueReference="45" description="Actual-system sliding variable delta (traditional SMC: its surface on the plant) (pitch)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="delta2" valueReference="55" description="Actual-system sliding variable delta (traditional SMC: its surface on the plant) (pitch)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="delta3" valueReference="46" description="Actual-system sliding variable delta (traditional SMC: its surface on the plant) (yaw)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="delta3" valueReference="56" description="Actual-system sliding variable delta (traditional SMC: its surface on the plant) (yaw)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="delta4" valueReference="47" description="Actual-system sliding variable delta (traditional SMC: its surface on the plant) (altitude)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="delta4" valueReference="57" description="Actual-system sliding variable delta (traditional SMC: its surface on the plant) (altitude)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="switching_gain1" valueReference="48" description="Scheduled switching gain K(x) of the actual-system SMC (roll)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="switching_gain1" valueReference="58" description="Scheduled switching gain K(x) of the actual-system SMC (roll)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="switching_gain2" valueReference="49" description="Scheduled switching gain K(x) of the actual-system SMC (pitch)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="switching_gain2" valueReference="59" description="Scheduled switching gain K(x) of the actual-system SMC (pitch)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="switching_gain3" valueReference="50" description="Scheduled switching gain K(x) of the actual-system SMC (yaw)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="switching_gain3" valueReference="60" description="Scheduled switching gain K(x) of the actual-system SMC (yaw)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="switching_gain4" valueReference="51" description="Scheduled switching gain K(x) of the actual-system SMC (altitude)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="switching_gain4" valueReference="61" description="Scheduled switching gain K(x) of the actual-system SMC (altitude)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_cmd1" valueReference="52" description="Rotor commands of the applied control, in the unit actuation says (thrust N, speed rad/s, throttle 1 or PWM us), within the rotors&apos; limits; 0 with generalised outputs (rotor 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_cmd1" valueReference="62" description="Rotor commands of the applied control, in the unit actuation says (thrust N, speed rad/s, throttle 1 or PWM us), within the rotors&apos; limits; 0 with generalised outputs (rotor 1)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_cmd2" valueReference="53" description="Rotor commands of the applied control, in the unit actuation says (thrust N, speed rad/s, throttle 1 or PWM us), within the rotors&apos; limits; 0 with generalised outputs (rotor 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_cmd2" valueReference="63" description="Rotor commands of the applied control, in the unit actuation says (thrust N, speed rad/s, throttle 1 or PWM us), within the rotors&apos; limits; 0 with generalised outputs (rotor 2)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_cmd3" valueReference="54" description="Rotor commands of the applied control, in the unit actuation says (thrust N, speed rad/s, throttle 1 or PWM us), within the rotors&apos; limits; 0 with generalised outputs (rotor 3)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_cmd3" valueReference="64" description="Rotor commands of the applied control, in the unit actuation says (thrust N, speed rad/s, throttle 1 or PWM us), within the rotors&apos; limits; 0 with generalised outputs (rotor 3)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_cmd4" valueReference="55" description="Rotor commands of the applied control, in the unit actuation says (thrust N, speed rad/s, throttle 1 or PWM us), within the rotors&apos; limits; 0 with generalised outputs (rotor 4)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rotor_cmd4" valueReference="65" description="Rotor commands of the applied control, in the unit actuation says (thrust N, speed rad/s, throttle 1 or PWM us), within the rotors&apos; limits; 0 with generalised outputs (rotor 4)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="thrust" valueReference="56" description="Collective thrust applied" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="thrust" valueReference="66" description="Collective thrust applied" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="moment1" valueReference="57" description="Body moments applied (l*U1..l*U3) (x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="moment1" valueReference="67" description="Body moments applied (l*U1..l*U3) (x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="moment2" valueReference="58" description="Body moments applied (l*U1..l*U3) (y)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="moment2" valueReference="68" description="Body moments applied (l*U1..l*U3) (y)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="moment3" valueReference="59" description="Body moments applied (l*U1..l*U3) (z)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="moment3" valueReference="69" description="Body moments applied (l*U1..l*U3) (z)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="mode" valueReference="60" description="Control law" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mode" valueReference="70" description="Control law" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Mode" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="switching" valueReference="61" description="Realisation of sgn" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="switching" valueReference="71" description="Realisation of sgn" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SwitchingLaw" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="use_external_reference" valueReference="62" description="Track the reference inputs *_ref_ext instead of the paper&apos;s reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="attitude_input" valueReference="72" description="Which inputs give the attitude: the Euler angles phi, theta, psi or the quaternion quat_w..quat_z" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="AttitudeInput" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rate_input" valueReference="73" description="Which inputs give the angular velocity: the Euler-angle rates dphi, dtheta, dpsi or the body rates body_rate_x..z (turned into Euler-angle rates exactly)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="RateInput" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="velocity_input" valueReference="74" description="Which inputs give the vertical velocity: dz (world) or body_velocity_x..z" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="VelocityInput" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="use_external_reference" valueReference="75" description="Track the reference inputs *_ref_ext instead of the paper&apos;s reference" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="predict_stale_samples" valueReference="63" description="When the measurement is older than the controller time (Jacobi masters), predict it forward by its age" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="reference_shaper" valueReference="76" description="Shape the reference from the vehicle&apos;s initial state within the shaper&apos;s rate and acceleration limits (step set-points settle without overshoot); false: the paper&apos;s law, which tracks the raw reference" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="output_timing" valueReference="64" description="When the output takes in the measured inputs: predicted (computed in the step that leads to the communication point from the sample set before it, predicted over the step with the applied command; the same in every master order) or feedthrough (from the inputs set at the same point; for Gauss-Seidel masters)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shaper_frequency1" valueReference="77" description="Shaper speed w: the shaped reference settles critically damped at 2w (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="1e-12" start="4.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaper_frequency2" valueReference="78" description="Shaper speed w: the shaped reference settles critically damped at 2w (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="1e-12" start="4.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaper_frequency3" valueReference="79" description="Shaper speed w: the shaped reference settles critically damped at 2w (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="1e-12" start="4.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaper_frequency4" valueReference="80" description="Shaper speed w: the shaped reference settles critically damped at 2w (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="1e-12" start="1.7"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaper_rate_max1" valueReference="81" description="Largest rate of the shaped reference (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="1e-12" start="3.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaper_rate_max2" valueReference="82" description="Largest rate of the shaped reference (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="1e-12" start="3.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaper_rate_max3" valueReference="83" description="Largest rate of the shaped reference (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="1e-12" start="3.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaper_rate_max4" valueReference="84" description="Largest rate of the shaped reference (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="1e-12" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaper_accel_max1" valueReference="85" description="Largest acceleration of the shaped reference (roll)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="1e-12" start="30.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaper_accel_max2" valueReference="86" description="Largest acceleration of the shaped reference (pitch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="1e-12" start="30.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaper_accel_max3" valueReference="87" description="Largest acceleration of the shaped reference (yaw)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="1e-12" start="30.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaper_accel_max4" valueReference="88" description="Largest acceleration of the shaped reference (altitude)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="1e-12" start="5.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="predict_stale_samples" valueReference="89" description="When the measurement is older than the controller time (Jacobi masters), predict it forward by its age" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_timing" valueReference="90" description="When the output takes in the measured inputs: predicted (computed in the step that leads to the communication point from the sample set before it, predicted over the step with the applied command; the same in every master order) or feedthrough (from the inputs set at the same point; for Gauss-Seidel masters)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="OutputTiming" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="measurement_delay" valueReference="65" description="Known age of the measured inputs when they are set (the plant&apos;s sensor latency), over which they are predicted too; 0 if unknown (never needed for stability)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="measurement_delay" valueReference="91" description="Known age of the measured inputs when they are set (the plant&apos;s sensor latency), over which they are predicted too; 0 if unknown (never needed for stability)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="0.1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="latency_margin" valueReference="66" description="Samples of measurement latency the actual-system gains are limited for without knowing of them (the loop-bandwidth rule, docs/CONTROLLER.md); 0 if the plant has none" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="latency_margin" valueReference="92" description="Samples of measurement latency the actual-system gains are limited for without knowing of them (the loop-bandwidth rule, docs/CONTROLLER.md); 0 if the plant has none" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="100.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="matched_observer_gain" valueReference="67" description="Gain of the matched-disturbance observer (mode ndosmc): the rate acceleration the nominal model misses with the applied command (mass and inertia mismatch, a weak rotor), filtered and cancelled in the law; limited to half the loop bandwidth (0: off, the paper&apos;s law)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="matched_observer_gain" valueReference="93" description="Gain of the matched-disturbance observer (mode ndosmc): the rate acceleration the nominal model misses with the applied command (mass and inertia mismatch, a weak rotor), filtered and cancelled in the law; limited to half the loop bandwidth (0: off, the paper&apos;s law)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c1" valueReference="68" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c1" valueReference="94" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c2" valueReference="69" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c2" valueReference="95" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c3" valueReference="70" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c3" valueReference="96" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c4" valueReference="71" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c4" valueReference="97" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k1" valueReference="72" description="Proportional reaching gain k of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k1" valueReference="98" description="Proportional reaching gain k of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k2" valueReference="73" description="Proportional reaching gain k of the nominal SMC, eq. 13 (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k2" valueReference="99" description="Proportional reaching gain k of the nominal SMC, eq. 13 (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k3" valueReference="74" description="Proportional reaching gain k of the nominal SMC, eq. 13 (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k3" valueReference="100" description="Proportional reaching gain k of the nominal SMC, eq. 13 (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k4" valueReference="75" description="Proportional reaching gain k of the nominal SMC, eq. 13 (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k4" valueReference="101" description="Proportional reaching gain k of the nominal SMC, eq. 13 (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta1" valueReference="76" description="Switching gain eta of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta1" valueReference="102" description="Switching gain eta of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta2" valueReference="77" description="Switching gain eta of the nominal SMC, eq. 13 (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta2" valueReference="103" description="Switching gain eta of the nominal SMC, eq. 13 (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta3" valueReference="78" description="Switching gain eta of the nominal SMC, eq. 13 (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta3" valueReference="104" description="Switching gain eta of the nominal SMC, eq. 13 (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="1.8"/>
     </ScalarVariable>
-    <ScalarVariable name="eta4" valueReference="79" description="Switching gain eta of the nominal SMC, eq. 13 (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta4" valueReference="105" description="Switching gain eta of the nominal SMC, eq. 13 (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda1" valueReference="80" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda1" valueReference="106" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda2" valueReference="81" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda2" valueReference="107" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda3" valueReference="82" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda3" valueReference="108" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda4" valueReference="83" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda4" valueReference="109" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="h1" valueReference="84" description="Observer gain h, eq. 24-25 (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h1" valueReference="110" description="Observer gain h, eq. 24-25 (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="h2" valueReference="85" description="Observer gain h, eq. 24-25 (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h2" valueReference="111" description="Observer gain h, eq. 24-25 (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="h3" valueReference="86" description="Observer gain h, eq. 24-25 (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h3" valueReference="112" description="Observer gain h, eq. 24-25 (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="h4" valueReference="87" description="Observer gain h, eq. 24-25 (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h4" valueReference="113" description="Observer gain h, eq. 24-25 (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boundary1" valueReference="88" description="Boundary-layer width on delta (switching = boundary_layer) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boundary1" valueReference="114" description="Boundary-layer width on delta (switching = boundary_layer) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="boundary2" valueReference="89" description="Boundary-layer width on delta (switching = boundary_layer) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boundary2" valueReference="115" description="Boundary-layer width on delta (switching = boundary_layer) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="boundary3" valueReference="90" description="Boundary-layer width on delta (switching = boundary_layer) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boundary3" valueReference="116" description="Boundary-layer width on delta (switching = boundary_layer) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="boundary4" valueReference="91" description="Boundary-layer width on delta (switching = boundary_layer) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boundary4" valueReference="117" description="Boundary-layer width on delta (switching = boundary_layer) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="nominal_boundary1" valueReference="92" description="Boundary-layer width on the nominal s (switching = boundary_layer) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nominal_boundary1" valueReference="118" description="Boundary-layer width on the nominal s (switching = boundary_layer) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="nominal_boundary2" valueReference="93" description="Boundary-layer width on the nominal s (switching = boundary_layer) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nominal_boundary2" valueReference="119" description="Boundary-layer width on the nominal s (switching = boundary_layer) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="nominal_boundary3" valueReference="94" description="Boundary-layer width on the nominal s (switching = boundary_layer) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nominal_boundary3" valueReference="120" description="Boundary-layer width on the nominal s (switching = boundary_layer) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="nominal_boundary4" valueReference="95" description="Boundary-layer width on the nominal s (switching = boundary_layer) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nominal_boundary4" valueReference="121" description="Boundary-layer width on the nominal s (switching = boundary_layer) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="max_switching_slope1" valueReference="96" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_switching_slope1" valueReference="122" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_switching_slope2" valueReference="97" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_switching_slope2" valueReference="123" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_switching_slope3" valueReference="98" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_switching_slope3" valueReference="124" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_switching_slope4" valueReference="99" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_switching_slope4" valueReference="125" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="rho1" valueReference="100" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho1" valueReference="126" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.49" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="rho2" valueReference="101" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho2" valueReference="127" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.49" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="rho3" valueReference="102" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho3" valueReference="128" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.49" start="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="rho4" valueReference="103" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho4" valueReference="129" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.49" start="0.07"/>
     </ScalarVariable>
-    <ScalarVariable name="observer_error_bound1" valueReference="104" description="Bound of the observer error |d - d_hat| for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="observer_error_bound1" valueReference="130" description="Bound of the observer error |d - d_hat| for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="observer_error_bound2" valueReference="105" description="Bound of the observer error |d - d_hat| for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="observer_error_bound2" valueReference="131" description="Bound of the observer error |d - d_hat| for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="observer_error_bound3" valueReference="106" description="Bound of the observer error |d - d_hat| for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="observer_error_bound3" valueReference="132" description="Bound of the observer error |d - d_hat| for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="observer_error_bound4" valueReference="107" description="Bound of the observer error |d - d_hat| for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="observer_error_bound4" valueReference="133" description="Bound of the observer error |d - d_hat| for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="mismatched_bound1" valueReference="108" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mismatched_bound1" valueReference="134" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.6"/>
     </ScalarVariable>
-    <ScalarVariable name="mismatched_bound2" valueReference="109" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mismatched_bound2" valueReference="135" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="mismatched_bound3" valueReference="110" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mismatched_bound3" valueReference="136" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="mismatched_bound4" valueReference="111" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mismatched_bound4" valueReference="137" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="matched_bound1" valueReference="112" description="Bound D* of the matched disturbance for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="matched_bound1" valueReference="138" description="Bound D* of the matched disturbance for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="matched_bound2" valueReference="113" description="Bound D* of the matched disturbance for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="matched_bound2" valueReference="139" description="Bound D* of the matched disturbance for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="matched_bound3" valueReference="114" description="Bound D* of the matched disturbance for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="matched_bound3" valueReference="140" description="Bound D* of the matched disturbance for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="matched_bound4" valueReference="115" description="Bound D* of the matched disturbance for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="matched_bound4" valueReference="141" description="Bound D* of the matched disturbance for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon1" valueReference="116" description="Margin epsilon added to the scheduled gain K(x) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="epsilon1" valueReference="142" description="Margin epsilon added to the scheduled gain K(x) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon2" valueReference="117" description="Margin epsilon added to the scheduled gain K(x) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="epsilon2" valueReference="143" description="Margin epsilon added to the scheduled gain K(x) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon3" valueReference="118" description="Margin epsilon added to the scheduled gain K(x) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="epsilon3" valueReference="144" description="Margin epsilon added to the scheduled gain K(x) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon4" valueReference="119" description="Margin epsilon added to the scheduled gain K(x) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="epsilon4" valueReference="145" description="Margin epsilon added to the scheduled gain K(x) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="m" valueReference="120" description="Nominal mass of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m" valueReference="146" description="Nominal mass of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-12" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="g" valueReference="121" description="Gravitational acceleration of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g" valueReference="147" description="Gravitational acceleration of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="Jr" valueReference="122" description="Nominal rotor inertia of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Jr" valueReference="148" description="Nominal rotor inertia of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.0" start="6.5e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="Ixx" valueReference="123" description="Nominal moment of inertia about x of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ixx" valueReference="149" description="Nominal moment of inertia about x of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-12" start="0.00025"/>
     </ScalarVariable>
-    <ScalarVariable name="Iyy" valueReference="124" description="Nominal moment of inertia about y of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Iyy" valueReference="150" description="Nominal moment of inertia about y of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-12" start="0.000232"/>
     </ScalarVariable>
-    <ScalarVariable name="Izz" valueReference="125" description="Nominal moment of inertia about z of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Izz" valueReference="151" description="Nominal moment of inertia about z of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-12" start="0.000373"/>
     </ScalarVariable>
-    <ScalarVariable name="l" valueReference="126" description="Nominal arm length of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l" valueReference="152" description="Nominal arm length of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-12" start="0.225"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_r" valueReference="127" description="Relative rotor speed assumed by the nominal model of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="omega_r" valueReference="153" description="Relative rotor speed assumed by the nominal model of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="frame" valueReference="128" description="Axes of the measured inputs and of the external reference: the paper&apos;s z up, or NED/FRD (pitch, yaw, z and their rates change sign); the control outputs are in the plant&apos;s input convention either way, the internal signals (references in use, nominal model) in z up" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="frame" valueReference="154" description="Axes of the measured inputs and of the external reference: the paper&apos;s z up, or NED/FRD (pitch, yaw, z and their rates change sign); the control outputs are in the plant&apos;s input convention either way, the internal signals (references in use, nominal model) in z up" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Frame" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="actuation" valueReference="129" description="What the outputs drive: the paper&apos;s generalised U1..U4 only, or rotor commands of one kind too (U1..U4 are then the applied, saturated control)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="actuation" valueReference="155" description="What the outputs drive: the paper&apos;s generalised U1..U4 only, or rotor commands of one kind too (U1..U4 are then the applied, saturated control)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Actuation" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="layout" valueReference="130" description="Arm layout of the actuator stage (the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="layout" valueReference="156" description="Arm layout of the actuator stage (the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ArmLayout" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_arm1" valueReference="131" description="Arm (1..4, see layout) that each rotor sits on (rotor 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_arm1" valueReference="157" description="Arm (1..4, see layout) that each rotor sits on (rotor 1)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_arm2" valueReference="132" description="Arm (1..4, see layout) that each rotor sits on (rotor 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_arm2" valueReference="158" description="Arm (1..4, see layout) that each rotor sits on (rotor 2)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_arm3" valueReference="133" description="Arm (1..4, see layout) that each rotor sits on (rotor 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_arm3" valueReference="159" description="Arm (1..4, see layout) that each rotor sits on (rotor 3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_arm4" valueReference="134" description="Arm (1..4, see layout) that each rotor sits on (rotor 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_arm4" valueReference="160" description="Arm (1..4, see layout) that each rotor sits on (rotor 4)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_spin1" valueReference="135" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_spin1" valueReference="161" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 1)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_spin2" valueReference="136" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_spin2" valueReference="162" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 2)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_spin3" valueReference="137" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_spin3" valueReference="163" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_spin4" valueReference="138" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_spin4" valueReference="164" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 4)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust_factor" valueReference="139" description="Rotor thrust factor b (thrust = b*w^2), Table 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="thrust_factor" valueReference="165" description="Rotor thrust factor b (thrust = b*w^2), Table 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s2/rad2" min="1e-12" start="3.13e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="drag_factor" valueReference="140" description="Rotor drag factor d (yaw torque = d*w^2), Table 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="drag_factor" valueReference="166" description="Rotor drag factor d (yaw torque = d*w^2), Table 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s2/rad2" min="1e-12" start="7.5e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_speed_min" valueReference="141" description="Lowest rotor speed (zero throttle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_speed_min" valueReference="167" description="Lowest rotor speed (zero throttle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_speed_max" valueReference="142" description="Highest rotor speed (full throttle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_speed_max" valueReference="168" description="Highest rotor speed (full throttle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1e-12" start="300.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pwm_min" valueReference="143" description="PWM pulse width of zero throttle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pwm_min" valueReference="169" description="PWM pulse width of zero throttle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="us" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pwm_max" valueReference="144" description="PWM pulse width of full throttle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pwm_max" valueReference="170" description="PWM pulse width of full throttle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="us" min="0.0" start="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor_tau_up" valueReference="145" description="Motor time constant while speeding up, as the plant&apos;s (0: ideal motor); the law estimates the rotor speeds with it and limits its gains for it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="motor_tau_up" valueReference="171" description="Motor time constant while speeding up, as the plant&apos;s (0: ideal motor); the law estimates the rotor speeds with it and limits its gains for it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor_tau_down" valueReference="146" description="Motor time constant while slowing down, as the plant&apos;s (0: ideal motor)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="motor_tau_down" valueReference="172" description="Motor time constant while slowing down, as the plant&apos;s (0: ideal motor)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="sampled_gain_limit" valueReference="147" description="Largest (lambda + K/width)*T for a communication step T; above it both gains are scaled down so that the sampled loop stays stable (0: no limit)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="motor_tau_target" valueReference="173" description="Time constant the actuator stage makes the motors respond with, commanding ahead of the motor model within the speed limits (0 or at least the motors&apos; own: no lead)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="10.0" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="sampled_gain_limit" valueReference="174" description="Largest (lambda + K/width)*T for a communication step T; above it both gains are scaled down so that the sampled loop stays stable (0: no limit)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8"/>
-      <Unknown index="29" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="30" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="31" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="32" dependencies="9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8"/>
+      <Unknown index="39" dependencies="19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="40" dependencies="19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="41" dependencies="19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="42" dependencies="19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="29" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="30" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="31" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="32" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="39" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="40" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="41" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="42" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

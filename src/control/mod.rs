@@ -9,6 +9,7 @@
 //!
 //! `docs/CONTROLLER.md` explains every design decision.
 
+pub mod measurement;
 pub mod modes;
 pub mod ndosmc;
 pub mod nominal;

@@ -44,3 +44,36 @@ crate::fmi_enumeration! {
         Feedthrough = 1 as "feedthrough",
     }
 }
+
+crate::fmi_enumeration! {
+    /// Which inputs give the attitude (the `attitude_input` parameter).
+    pub enum AttitudeInput {
+        /// The Euler angles `phi`, `theta`, `psi` (ZYX).
+        Euler = 0 as "euler",
+        /// The unit quaternion `quat_w, quat_x, quat_y, quat_z` of the body frame in the
+        /// world frame (`frame` says which: z up/FLU or NED/FRD).
+        Quaternion = 1 as "quaternion",
+    }
+}
+
+crate::fmi_enumeration! {
+    /// Which inputs give the angular velocity (the `rate_input` parameter).
+    pub enum RateInput {
+        /// The Euler-angle rates `dphi`, `dtheta`, `dpsi`.
+        EulerRates = 0 as "euler_rates",
+        /// The body rates `body_rate_x, body_rate_y, body_rate_z` (a gyro), turned into
+        /// Euler-angle rates with the exact kinematics.
+        BodyRates = 1 as "body_rates",
+    }
+}
+
+crate::fmi_enumeration! {
+    /// Which inputs give the vertical velocity (the `velocity_input` parameter).
+    pub enum VelocityInput {
+        /// The world vertical velocity `dz`.
+        Vertical = 0 as "vertical",
+        /// The velocity in body axes `body_velocity_x, body_velocity_y, body_velocity_z`,
+        /// turned into the world vertical velocity with the attitude.
+        Body = 1 as "body",
+    }
+}

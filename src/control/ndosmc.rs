@@ -65,7 +65,7 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 const SERIAL_VERSION: f64 = 2.0;
 
 /// Number of `f64`s [`NdoSmc::save`] appends (fixed for a format version).
-pub const SERIALIZED_LEN: usize = 560;
+pub const SERIALIZED_LEN: usize = 561;
 
 /// Every parameter of the controller; per-channel arrays are ordered roll, pitch, yaw,
 /// altitude.
@@ -126,6 +126,9 @@ pub struct ControllerConfig {
     pub reference_shaper: bool,
     /// The shaper's speed and limits.
     pub shaper: ShaperLimits,
+    /// The largest collective thrust the actuators give (N), for the tilt limit of the
+    /// shaped reference; infinite: no limit (the FMU sets it from the rotors).
+    pub thrust_max: f64,
 }
 
 impl Default for ControllerConfig {
@@ -164,6 +167,7 @@ impl Default for ControllerConfig {
                 rate_max: [3.0, 3.0, 3.0, 2.0],
                 accel_max: [30.0, 30.0, 30.0, 5.0],
             },
+            thrust_max: f64::INFINITY,
         }
     }
 }
@@ -244,6 +248,9 @@ impl ControllerConfig {
             if !(value.is_finite() && value >= 0.0) {
                 return Err(ControlError::InvalidConfig(name));
             }
+        }
+        if self.thrust_max.is_nan() || self.thrust_max <= 0.0 {
+            return Err(ControlError::InvalidConfig("thrust_max (> 0)"));
         }
         if !self.shaper.is_valid() {
             return Err(ControlError::InvalidConfig(
@@ -714,15 +721,69 @@ impl NdoSmc {
             Reference::Paper
         };
         if self.config.reference_shaper {
+            let target = self.within_tilt_limit(raw.at(self.time));
+            let mut limits = self.config.shaper;
+            if self.config.thrust_max.is_finite() {
+                // Climb and descend with at most half of the acceleration margin the
+                // rotors leave at level hover (a tenth kept for control).
+                let a = &self.config.airframe;
+                let margin = 0.9 * self.config.thrust_max / self.mass_estimate() - a.g;
+                limits.accel_max[3] = limits.accel_max[3].min((0.5 * margin).max(0.1));
+            }
             Reference::External {
                 time: self.time,
-                sample: self
-                    .shaper
-                    .sample(&raw.at(self.time), &self.config.shaper, step),
+                sample: self.shaper.sample(&target, &limits, step),
             }
         } else {
             raw
         }
+    }
+
+    /// The smallest `cos(phi) cos(theta)` at which the rotors can still hold the vehicle
+    /// up with a tenth of their thrust left for control: `m g/(0.9 T_max)`. The mass is the
+    /// nominal one corrected by the altitude channel's matched estimate (at hover its
+    /// residual is `g (1 - m/m_n)`). 0 without a thrust limit; at least 1 when even hover
+    /// is out of reach.
+    pub fn tilt_cosine_min(&self) -> f64 {
+        let thrust_max = self.config.thrust_max;
+        if !thrust_max.is_finite() {
+            return 0.0;
+        }
+        self.mass_estimate() * self.config.airframe.g / (0.9 * thrust_max)
+    }
+
+    /// The vehicle's mass as the altitude channel's matched estimate tells it: at hover
+    /// the residual is `g (1 - m/m_n)`; at least half the nominal mass.
+    pub fn mass_estimate(&self) -> f64 {
+        let a = &self.config.airframe;
+        a.m * (1.0 - self.matched_estimate()[3] / a.g).max(0.5)
+    }
+
+    /// The reference with roll and pitch scaled down together until
+    /// `cos(phi) cos(theta) >= `[`Self::tilt_cosine_min`] (altitude before attitude: a
+    /// vehicle that cannot hold both keeps its height).
+    fn within_tilt_limit(&self, mut target: ReferenceSample) -> ReferenceSample {
+        let needed = self.tilt_cosine_min().min(1.0);
+        let (phi, theta) = (target.value[0], target.value[1]);
+        let tilt = |k: f64| (k * phi).cos() * (k * theta).cos();
+        if needed <= 0.0 || tilt(1.0) >= needed {
+            return target;
+        }
+        let (mut lo, mut hi) = (0.0, 1.0);
+        for _ in 0..40 {
+            let mid = 0.5 * (lo + hi);
+            if tilt(mid) >= needed {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        for i in 0..2 {
+            target.value[i] *= lo;
+            target.rate[i] = 0.0;
+            target.accel[i] = 0.0;
+        }
+        target
     }
 
     fn estimate_in_use(&self) -> [f64; 4] {
@@ -1071,6 +1132,7 @@ fn write_config(w: &mut Writer<'_>, c: &ControllerConfig) {
     w.values(&c.shaper.frequency);
     w.values(&c.shaper.rate_max);
     w.values(&c.shaper.accel_max);
+    w.value(c.thrust_max);
 }
 
 fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
@@ -1125,6 +1187,7 @@ fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
             rate_max: r.array()?,
             accel_max: r.array()?,
         },
+        thrust_max: r.value()?,
     })
 }
 

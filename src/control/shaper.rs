@@ -65,6 +65,7 @@ impl Shaper {
         step: f64,
     ) -> ReferenceSample {
         let mut accel = [0.0; 4];
+        #[allow(clippy::needless_range_loop)] // five per-channel arrays at once
         for i in 0..N_CHANNELS {
             let (w, v_max, a_max) = (limits.frequency[i], limits.rate_max[i], limits.accel_max[i]);
             let e = raw.value[i] - self.value[i];
@@ -96,6 +97,7 @@ impl Shaper {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)] // per-channel arrays compared side by side
 mod tests {
     use super::*;
 

@@ -320,25 +320,48 @@ impl Mixer {
     }
 
     /// The rotor thrusts closest to `wrench` that lie within `[f_min, f_max]` (N), with the
-    /// priority of a flight controller's allocator: collective thrust first (clamped to
-    /// what four rotors can give), then roll and pitch (their moment scaled down together,
-    /// keeping its direction, until every rotor is within its limits), then yaw (scaled down
-    /// in what is left). Returns the thrusts and the wrench they produce: the command that
-    /// is actually applied.
+    /// priority of PX4's allocator: roll and pitch first (their moment scaled down together,
+    /// keeping its direction, only as far as no collective thrust could fit it), then the
+    /// collective thrust (moved as little as possible into the range that leaves that moment
+    /// whole: a saturated climb gives way to attitude control), then yaw (scaled down in what
+    /// is left). Returns the thrusts and the wrench they produce: the command that is
+    /// actually applied.
     pub fn allocate_within(&self, wrench: &Wrench, f_min: f64, f_max: f64) -> ([f64; 4], Wrench) {
         let column = |k: usize| -> [f64; 4] { std::array::from_fn(|i| self.inverse[(i, k)]) };
         let (per_thrust, per_mx, per_my, per_mz) = (column(0), column(1), column(2), column(3));
-        // Thrust: within [f_min, f_max] on every rotor on its own.
-        let mut low = f64::NEG_INFINITY;
-        let mut high = f64::INFINITY;
-        for &a in &per_thrust {
-            if a > 0.0 {
-                low = low.max(f_min / a);
-                high = high.min(f_max / a);
+        let tilt: [f64; 4] = std::array::from_fn(|i| per_mx[i] * wrench.mx + per_my[i] * wrench.my);
+        // The collective thrusts that keep every rotor within its limits with `scale` of
+        // the tilt moment: an interval, empty when the tilt alone spans more than the range.
+        let thrust_range = |scale: f64| -> (f64, f64) {
+            let (mut low, mut high) = (f64::NEG_INFINITY, f64::INFINITY);
+            for i in 0..4 {
+                let a = per_thrust[i];
+                if a > 0.0 {
+                    low = low.max((f_min - scale * tilt[i]) / a);
+                    high = high.min((f_max - scale * tilt[i]) / a);
+                }
             }
-        }
+            (low, high)
+        };
+        let fits = |scale: f64| {
+            let (low, high) = thrust_range(scale);
+            low <= high
+        };
+        // The feasible scales form an interval [0, s*] (the constraints are linear in scale
+        // and thrust, and scale 0 fits): bisect for s*.
+        let s = if fits(1.0) {
+            1.0
+        } else {
+            let (mut lo, mut hi) = (0.0, 1.0);
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if fits(mid) { lo = mid } else { hi = mid }
+            }
+            lo
+        };
+        let (low, high) = thrust_range(s);
         let thrust = wrench.thrust.clamp(low.min(high), high.max(low));
-        let base: [f64; 4] = std::array::from_fn(|i| per_thrust[i] * thrust);
+        let with_tilt: [f64; 4] = std::array::from_fn(|i| per_thrust[i] * thrust + s * tilt[i]);
         // The largest scale in [0, 1] of `direction` that keeps `base + scale*direction`
         // within the limits.
         let largest_scale = |base: &[f64; 4], direction: &[f64; 4]| -> f64 {
@@ -353,9 +376,6 @@ impl Mixer {
             }
             scale.max(0.0)
         };
-        let tilt: [f64; 4] = std::array::from_fn(|i| per_mx[i] * wrench.mx + per_my[i] * wrench.my);
-        let s = largest_scale(&base, &tilt);
-        let with_tilt: [f64; 4] = std::array::from_fn(|i| base[i] + s * tilt[i]);
         let yaw: [f64; 4] = std::array::from_fn(|i| per_mz[i] * wrench.mz);
         let y = largest_scale(&with_tilt, &yaw);
         let thrusts: [f64; 4] =
@@ -598,7 +618,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_allocation_within_limits_keeps_thrust_then_tilt_then_yaw() {
+    fn the_allocation_within_limits_keeps_tilt_then_thrust_then_yaw() {
         for layout in [Layout::Plus, Layout::X] {
             let geometry = RotorGeometry {
                 layout,
@@ -637,6 +657,20 @@ mod tests {
             let (f, applied) = mixer.allocate_within(&w, f_min, f_max);
             assert!(f.iter().all(|&x| (x - f_max).abs() < 1e-12));
             assert!((applied.thrust - 4.0 * f_max).abs() < 1e-12);
+            // Full thrust with a tilt moment: the tilt is kept whole, the thrust gives way
+            // (as PX4's allocator does), yaw is what is left.
+            let w = Wrench::from_array([4.0, 0.05, -0.03, 0.0]);
+            let (f, applied) = mixer.allocate_within(&w, f_min, f_max);
+            assert!(
+                f.iter()
+                    .all(|&x| (f_min - 1e-12..=f_max + 1e-12).contains(&x))
+            );
+            assert!((applied.mx - 0.05).abs() < 1e-12 && (applied.my + 0.03).abs() < 1e-12);
+            assert!(
+                applied.thrust < 4.0 && applied.thrust > 3.0,
+                "{}",
+                applied.thrust
+            );
         }
     }
 

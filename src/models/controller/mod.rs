@@ -3,12 +3,14 @@
 
 pub mod variables;
 
+use crate::control::measurement::{MeasurementKinds, SensorInputs, eq6_state};
 use crate::control::{ControlOutput, ControllerConfig, NdoSmc, ReferenceSample, paper_reference};
 use crate::fmi::model::{
     Model, StateReader, StateWriter, StepError, Value, Variables, read, with_start_values,
 };
 use crate::fmi::spec::Causality;
 use crate::physics::State;
+use crate::physics::quadrotor::{as_array, from_array};
 use crate::physics::options::{Actuation, ArmLayout, Frame};
 use crate::physics::rotors::{Mixer, Wrench};
 use crate::physics::vehicle::RotorLevel;
@@ -42,6 +44,10 @@ pub struct ControllerFmu {
     actuated: Actuated,
     /// The axes of the measured inputs and the external reference.
     frame: Frame,
+    /// Which inputs give the attitude, the angular velocity and the vertical velocity.
+    measurement_kinds: MeasurementKinds,
+    /// The quaternion, body-rate and body-velocity inputs, as last set.
+    sensors: SensorInputs,
     /// The rotor speeds the motor model expects (rad/s), for rotor-level actuation: what
     /// the rotors give lags what they are told when the motors have a time constant.
     rotor_speed_estimate: [f64; 4],
@@ -134,15 +140,27 @@ impl ControllerFmu {
         format!("{{\n{}\n}}\n", entries.join(",\n"))
     }
 
+    /// Eq. 6's state in z up from the measured inputs as last set (the measurement stage).
+    fn measurement(&self) -> Result<State, String> {
+        let x = eq6_state(
+            &self.measurement_kinds,
+            as_array(&self.measured),
+            &self.sensors,
+        )
+        .map_err(|e| format!("implausible measurement: {e}"))?;
+        Ok(measurement_in_z_up(self.frame, &from_array(x)))
+    }
+
     /// Hands the inputs as last set (measurement, external reference) to `controller`.
-    fn push_inputs(&self, controller: &mut NdoSmc) {
-        controller.set_measurement(&measurement_in_z_up(self.frame, &self.measured));
+    fn push_inputs(&self, controller: &mut NdoSmc) -> Result<(), String> {
+        controller.set_measurement(&self.measurement()?);
         if self.config.use_external_reference {
             controller.set_external_reference(&reference_in_z_up(
                 self.frame,
                 &self.external_reference,
             ));
         }
+        Ok(())
     }
 
     /// The output at `time` and what the actuator stage applies of it, from the state and
@@ -158,7 +176,7 @@ impl ControllerFmu {
         };
         let output = if controller.output_reads_measurement() {
             let mut view = controller.clone();
-            self.push_inputs(&mut view);
+            self.push_inputs(&mut view)?;
             law(&view)?
         } else {
             law(controller)?
@@ -296,6 +314,8 @@ impl Model for ControllerFmu {
             mixer: None,
             actuated: Actuated::default(),
             frame: Frame::ZUp,
+            measurement_kinds: MeasurementKinds::default(),
+            sensors: SensorInputs::default(),
             rotor_speed_estimate: [0.0; 4],
             motor_tau_target: 0.0,
         }
@@ -310,13 +330,19 @@ impl Model for ControllerFmu {
             } else {
                 0.0
             },
+            thrust_max: if self.mixer.is_some() {
+                let c = &self.rotors.command;
+                4.0 * self.rotors.coefficients.thrust * c.w_max * c.w_max
+            } else {
+                f64::INFINITY
+            },
             ..self.config
         };
         let mut controller = NdoSmc::new(config).map_err(|e| e.to_string())?;
         controller
-            .initialize(start_time, &measurement_in_z_up(self.frame, &self.measured))
+            .initialize(start_time, &self.measurement()?)
             .map_err(|e| e.to_string())?;
-        self.push_inputs(&mut controller);
+        self.push_inputs(&mut controller)?;
         self.controller = Some(controller);
         self.update_outputs(start_time)?;
         // The rotors start at the speeds of the first command (no lag before the start).
@@ -337,7 +363,10 @@ impl Model for ControllerFmu {
             .controller
             .take()
             .ok_or_else(|| StepError::Error("the controller is not initialized".to_string()))?;
-        self.push_inputs(&mut controller);
+        if let Err(e) = self.push_inputs(&mut controller) {
+            self.controller = Some(controller);
+            return Err(StepError::Error(e));
+        }
         let result = controller.advance(time, step, applied);
         self.controller = Some(controller);
         result.map_err(|e| StepError::Discard(format!("the controller cannot advance: {e}")))?;

@@ -4,7 +4,7 @@
 //! are the project's tuning, `ControllerConfig::default()` (a test checks that the two
 //! agree).
 
-use crate::control::modes::{Mode, OutputTiming, SwitchingLaw};
+use crate::control::modes::{AttitudeInput, Mode, OutputTiming, RateInput, SwitchingLaw, VelocityInput};
 use crate::physics::options::{Actuation, ArmLayout, Frame};
 
 const POSITIVE: f64 = 1e-12;
@@ -18,6 +18,7 @@ const INF: f64 = f64::INFINITY;
 const HALF_TURN: f64 = std::f64::consts::PI;
 const YAW_LIMIT: f64 = 1e3;
 const RATE_LIMIT: f64 = 1e3;
+const QUATERNION_LIMIT: f64 = 2.0;
 const POSITION_LIMIT: f64 = 1e4;
 const REFERENCE_RATE_LIMIT: f64 = 1e4;
 
@@ -50,6 +51,37 @@ crate::fmu_variables! {
         z: input Real unit("m") start(0.0) range(-POSITION_LIMIT, POSITION_LIMIT) => { measured[6] };
         /// Measured vertical velocity state (connect to the plant output dz)
         dz: input Real unit("m/s") start(0.0) range(-RATE_LIMIT, RATE_LIMIT) => { measured[7] };
+        /// Attitude quaternion, scalar part (attitude_input = quaternion; body frame in the
+        /// world frame of `frame`)
+        quat_w: input Real unit("1") start(1.0) range(-QUATERNION_LIMIT, QUATERNION_LIMIT)
+            => { sensors.quaternion[0] };
+        /// Attitude quaternion, x part (attitude_input = quaternion)
+        quat_x: input Real unit("1") start(0.0) range(-QUATERNION_LIMIT, QUATERNION_LIMIT)
+            => { sensors.quaternion[1] };
+        /// Attitude quaternion, y part (attitude_input = quaternion)
+        quat_y: input Real unit("1") start(0.0) range(-QUATERNION_LIMIT, QUATERNION_LIMIT)
+            => { sensors.quaternion[2] };
+        /// Attitude quaternion, z part (attitude_input = quaternion)
+        quat_z: input Real unit("1") start(0.0) range(-QUATERNION_LIMIT, QUATERNION_LIMIT)
+            => { sensors.quaternion[3] };
+        /// Body rate about body x (a gyro; rate_input = body_rates)
+        body_rate_x: input Real unit("rad/s") start(0.0) range(-RATE_LIMIT, RATE_LIMIT)
+            => { sensors.body_rate[0] };
+        /// Body rate about body y (rate_input = body_rates)
+        body_rate_y: input Real unit("rad/s") start(0.0) range(-RATE_LIMIT, RATE_LIMIT)
+            => { sensors.body_rate[1] };
+        /// Body rate about body z (rate_input = body_rates)
+        body_rate_z: input Real unit("rad/s") start(0.0) range(-RATE_LIMIT, RATE_LIMIT)
+            => { sensors.body_rate[2] };
+        /// Velocity along body x (velocity_input = body)
+        body_velocity_x: input Real unit("m/s") start(0.0) range(-RATE_LIMIT, RATE_LIMIT)
+            => { sensors.body_velocity[0] };
+        /// Velocity along body y (velocity_input = body)
+        body_velocity_y: input Real unit("m/s") start(0.0) range(-RATE_LIMIT, RATE_LIMIT)
+            => { sensors.body_velocity[1] };
+        /// Velocity along body z (velocity_input = body)
+        body_velocity_z: input Real unit("m/s") start(0.0) range(-RATE_LIMIT, RATE_LIMIT)
+            => { sensors.body_velocity[2] };
         /// External roll reference (used when use_external_reference = true)
         phi_ref_ext: input Real unit("rad") start(0.0) range(-HALF_TURN, HALF_TURN)
             => { external_reference.value[0] };
@@ -149,6 +181,17 @@ crate::fmu_variables! {
         /// Realisation of sgn
         switching: parameter Enumeration(SwitchingLaw) start(SwitchingLaw::BoundaryLayer)
             => { config.switching };
+        /// Which inputs give the attitude: the Euler angles phi, theta, psi or the quaternion
+        /// quat_w..quat_z
+        attitude_input: parameter Enumeration(AttitudeInput) start(AttitudeInput::Euler)
+            => { measurement_kinds.attitude };
+        /// Which inputs give the angular velocity: the Euler-angle rates dphi, dtheta, dpsi
+        /// or the body rates body_rate_x..z (turned into Euler-angle rates exactly)
+        rate_input: parameter Enumeration(RateInput) start(RateInput::EulerRates)
+            => { measurement_kinds.rate };
+        /// Which inputs give the vertical velocity: dz (world) or body_velocity_x..z
+        velocity_input: parameter Enumeration(VelocityInput) start(VelocityInput::Vertical)
+            => { measurement_kinds.velocity };
         /// Track the reference inputs *_ref_ext instead of the paper's reference
         use_external_reference: parameter Boolean start(false) => { config.use_external_reference };
         /// Shape the reference from the vehicle's initial state within the shaper's rate and

@@ -1,0 +1,216 @@
+//! The measurement stage: what a real vehicle's sensors give (a quaternion, body rates,
+//! velocity in body axes) turned into eq. 6's state `[phi, dphi, theta, dtheta, psi, dpsi,
+//! z, dz]`, in the axes of the measurement (the FMU flips NED/FRD to z up afterwards).
+//!
+//! ZYX Euler angles and the exact kinematics, valid in both frame conventions (each is
+//! right-handed with the same axis order):
+//!
+//! ```text
+//! dphi   = p + (q sin(phi) + r cos(phi)) tan(theta)
+//! dtheta = q cos(phi) - r sin(phi)
+//! dpsi   = (q sin(phi) + r cos(phi)) / cos(theta)
+//! dz     = -sin(theta) u + sin(phi) cos(theta) v + cos(phi) cos(theta) w   (R's third row)
+//! ```
+
+use super::modes::{AttitudeInput, RateInput, VelocityInput};
+
+/// The raw sensor inputs besides eq. 6's own.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SensorInputs {
+    /// Attitude quaternion `(w, x, y, z)`.
+    pub quaternion: [f64; 4],
+    /// Body rates `(p, q, r)` (rad/s).
+    pub body_rate: [f64; 3],
+    /// Velocity in body axes `(u, v, w)` (m/s).
+    pub body_velocity: [f64; 3],
+}
+
+impl Default for SensorInputs {
+    fn default() -> Self {
+        Self {
+            quaternion: [1.0, 0.0, 0.0, 0.0],
+            body_rate: [0.0; 3],
+            body_velocity: [0.0; 3],
+        }
+    }
+}
+
+/// Which inputs the measurement stage reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MeasurementKinds {
+    /// Attitude inputs.
+    pub attitude: AttitudeInput,
+    /// Angular-velocity inputs.
+    pub rate: RateInput,
+    /// Vertical-velocity inputs.
+    pub velocity: VelocityInput,
+}
+
+impl Default for MeasurementKinds {
+    fn default() -> Self {
+        Self {
+            attitude: AttitudeInput::Euler,
+            rate: RateInput::EulerRates,
+            velocity: VelocityInput::Vertical,
+        }
+    }
+}
+
+/// A quaternion's norm farther than this from 1 is not a sensor's attitude.
+pub const QUATERNION_NORM_TOLERANCE: f64 = 0.05;
+
+/// Below this `|cos(theta)|` body rates do not determine the Euler-angle rates (gimbal
+/// lock at 90 degrees pitch).
+pub const MIN_COS_PITCH: f64 = 1e-3;
+
+/// Eq. 6's state from the inputs that `kinds` names: `euler_state` holds the Euler-angle
+/// inputs (`phi .. dz` as set), `sensors` the others. An error says why the inputs are not
+/// a plausible measurement.
+pub fn eq6_state(
+    kinds: &MeasurementKinds,
+    euler_state: &[f64; 8],
+    sensors: &SensorInputs,
+) -> Result<[f64; 8], String> {
+    let mut x = *euler_state;
+    if kinds.attitude == AttitudeInput::Quaternion {
+        let [w, qx, qy, qz] = sensors.quaternion;
+        let norm = (w * w + qx * qx + qy * qy + qz * qz).sqrt();
+        if !(norm.is_finite() && (norm - 1.0).abs() <= QUATERNION_NORM_TOLERANCE) {
+            return Err(format!(
+                "the attitude quaternion has norm {norm}, not 1 (within {QUATERNION_NORM_TOLERANCE})"
+            ));
+        }
+        let (w, qx, qy, qz) = (w / norm, qx / norm, qy / norm, qz / norm);
+        x[0] = (2.0 * (w * qx + qy * qz)).atan2(1.0 - 2.0 * (qx * qx + qy * qy));
+        x[2] = (2.0 * (w * qy - qz * qx)).clamp(-1.0, 1.0).asin();
+        x[4] = (2.0 * (w * qz + qx * qy)).atan2(1.0 - 2.0 * (qy * qy + qz * qz));
+    }
+    let (sin_phi, cos_phi) = x[0].sin_cos();
+    let (sin_theta, cos_theta) = x[2].sin_cos();
+    if kinds.rate == RateInput::BodyRates {
+        if cos_theta.abs() < MIN_COS_PITCH {
+            return Err(format!(
+                "pitch {} rad is too close to 90 degrees for Euler-angle rates from body rates",
+                x[2]
+            ));
+        }
+        let [p, q, r] = sensors.body_rate;
+        let turn = q * sin_phi + r * cos_phi;
+        x[1] = p + turn * sin_theta / cos_theta;
+        x[3] = q * cos_phi - r * sin_phi;
+        x[5] = turn / cos_theta;
+    }
+    if kinds.velocity == VelocityInput::Body {
+        let [u, v, w] = sensors.body_velocity;
+        x[7] = -sin_theta * u + sin_phi * cos_theta * v + cos_phi * cos_theta * w;
+    }
+    if x.iter().all(|v| v.is_finite()) {
+        Ok(x)
+    } else {
+        Err("the measurement is not finite".to_string())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{UnitQuaternion, Vector3};
+
+    const ALL: MeasurementKinds = MeasurementKinds {
+        attitude: AttitudeInput::Quaternion,
+        rate: RateInput::BodyRates,
+        velocity: VelocityInput::Body,
+    };
+
+    fn sensors_of(
+        phi: f64,
+        theta: f64,
+        psi: f64,
+        omega: Vector3<f64>,
+        v_body: Vector3<f64>,
+    ) -> SensorInputs {
+        let q = UnitQuaternion::from_euler_angles(phi, theta, psi);
+        SensorInputs {
+            quaternion: [q.w, q.i, q.j, q.k],
+            body_rate: [omega.x, omega.y, omega.z],
+            body_velocity: [v_body.x, v_body.y, v_body.z],
+        }
+    }
+
+    #[test]
+    fn the_quaternion_gives_nalgebras_euler_angles() {
+        for &(phi, theta, psi) in &[(0.1, -0.4, 2.9), (-1.2, 1.1, -3.0), (0.0, 0.0, 0.0)] {
+            let s = sensors_of(phi, theta, psi, Vector3::zeros(), Vector3::zeros());
+            let x = eq6_state(&ALL, &[0.0; 8], &s).unwrap();
+            assert!((x[0] - phi).abs() < 1e-12 && (x[2] - theta).abs() < 1e-12);
+            assert!((x[4] - psi).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn body_rates_give_the_euler_angle_derivatives_of_the_rotation() {
+        // Finite differences of the Euler angles of R(t) = R0 * exp(t [omega]x) (body
+        // rates are in the body frame) against the kinematics.
+        let (phi, theta, psi) = (0.3, -0.5, 1.0);
+        let omega = Vector3::new(0.7, -0.2, 0.4);
+        let r0 = UnitQuaternion::from_euler_angles(phi, theta, psi);
+        let h = 1e-6;
+        let angles = |t: f64| (r0 * UnitQuaternion::from_scaled_axis(omega * t)).euler_angles();
+        let (a, b) = (angles(-h), angles(h));
+        let numeric = [
+            (b.0 - a.0) / (2.0 * h),
+            (b.1 - a.1) / (2.0 * h),
+            (b.2 - a.2) / (2.0 * h),
+        ];
+        let x = eq6_state(
+            &ALL,
+            &[0.0; 8],
+            &sensors_of(phi, theta, psi, omega, Vector3::zeros()),
+        )
+        .unwrap();
+        for (k, n) in [(1, numeric[0]), (3, numeric[1]), (5, numeric[2])] {
+            assert!((x[k] - n).abs() < 1e-7, "{k}: {} vs {n}", x[k]);
+        }
+    }
+
+    #[test]
+    fn body_velocity_gives_the_world_vertical_velocity() {
+        let (phi, theta, psi) = (0.2, 0.6, -2.0);
+        let v_body = Vector3::new(1.0, -2.0, 0.5);
+        let world = UnitQuaternion::from_euler_angles(phi, theta, psi) * v_body;
+        let x = eq6_state(
+            &ALL,
+            &[0.0; 8],
+            &sensors_of(phi, theta, psi, Vector3::zeros(), v_body),
+        )
+        .unwrap();
+        assert!((x[7] - world.z).abs() < 1e-12);
+    }
+
+    #[test]
+    fn implausible_inputs_are_refused_with_a_reason() {
+        let s = SensorInputs {
+            quaternion: [2.0, 0.0, 0.0, 0.0],
+            ..SensorInputs::default()
+        };
+        assert!(eq6_state(&ALL, &[0.0; 8], &s).unwrap_err().contains("norm"));
+        let s = sensors_of(
+            0.0,
+            std::f64::consts::FRAC_PI_2,
+            0.0,
+            Vector3::zeros(),
+            Vector3::zeros(),
+        );
+        assert!(
+            eq6_state(&ALL, &[0.0; 8], &s)
+                .unwrap_err()
+                .contains("90 degrees")
+        );
+        // The default kinds pass the Euler inputs through.
+        let x = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8];
+        assert_eq!(
+            eq6_state(&MeasurementKinds::default(), &x, &SensorInputs::default()).unwrap(),
+            x
+        );
+    }
+}
