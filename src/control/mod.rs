@@ -5,10 +5,13 @@
 //! - [`smc`]: switching laws, the reaching-law SMC of eq. 13 and the gain scheduling `K(x)`;
 //! - [`nominal`]: the nominal model in closed loop with the nominal SMC;
 //! - [`observer`]: the disturbance observer of eq. 24-25, discretised without bias;
-//! - [`ndosmc`]: the complete controller [`NdoSmc`] with its [`ControllerConfig`].
+//! - [`ndosmc`]: the complete controller [`NdoSmc`] with its [`ControllerConfig`];
+//! - [`cascade`]: the PID baseline [`CascadePid`], a PX4-style cascade (angle or altitude
+//!   over rate) with feed-forward and anti-windup through the applied command.
 //!
 //! `docs/CONTROLLER.md` explains every design decision.
 
+pub mod cascade;
 pub mod modes;
 pub mod ndosmc;
 pub mod nominal;
@@ -17,6 +20,7 @@ pub mod reference;
 mod serial;
 pub mod smc;
 
+pub use cascade::{CASCADE_SERIALIZED_LEN, CascadeCommand, CascadeConfig, CascadePid};
 pub use modes::{Mode, SwitchingLaw};
 pub use ndosmc::{ControlOutput, ControllerConfig, NdoSmc, SERIALIZED_LEN};
 pub use nominal::NominalModel;
