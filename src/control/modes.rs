@@ -13,6 +13,10 @@ crate::fmi_enumeration! {
         GainScheduledSmc = 1 as "gain_scheduled_smc",
         /// The actual-system SMC with the disturbance observer (the paper's NDOSMC).
         Ndosmc = 2 as "ndosmc",
+        /// The baseline users would pick instead: a PX4-style cascade (angle and altitude
+        /// PI over a rate PID with feed-forward, `crate::control::cascade`), with the same
+        /// measurement stage, reference shaper, prediction and actuator stage.
+        Pid = 3 as "pid",
     }
 }
 

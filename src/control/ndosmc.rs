@@ -28,6 +28,7 @@
 //! reads the latest measurement directly (see [`NdoSmc::output`]).
 
 use super::ControlError;
+use super::cascade::{CascadeConfig, CascadePid};
 use super::modes::{Mode, OutputTiming, SwitchingLaw};
 use super::nominal::NominalModel;
 use super::observer::{DisturbanceObserver, ObserverPoint};
@@ -64,8 +65,11 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 /// Format version written first by [`NdoSmc::save`].
 const SERIAL_VERSION: f64 = 2.0;
 
+/// Number of `f64`s the PID baseline's state takes in [`NdoSmc::save`].
+const PID_SERIALIZED_LEN: usize = 64;
+
 /// Number of `f64`s [`NdoSmc::save`] appends (fixed for a format version).
-pub const SERIALIZED_LEN: usize = 561;
+pub const SERIALIZED_LEN: usize = 561 + PID_SERIALIZED_LEN;
 
 /// Every parameter of the controller; per-channel arrays are ordered roll, pitch, yaw,
 /// altitude.
@@ -382,6 +386,8 @@ pub struct NdoSmc {
     matched_before: [f64; 4],
     /// The shaped reference's state (used when `reference_shaper`).
     shaper: Shaper,
+    /// The PID baseline's state (used in [`Mode::Pid`]).
+    pid: CascadePid,
     /// The rate of change of `d_hat`, filtered like the matched estimate, after the latest
     /// sample and after the one before: the law's feed-forward of `d_hat'`.
     d_hat_rate: [f64; 4],
@@ -414,6 +420,7 @@ impl NdoSmc {
             matched: [0.0; 4],
             matched_before: [0.0; 4],
             shaper: Shaper::default(),
+            pid: CascadePid::new(pid_config(&config))?,
             d_hat_rate: [0.0; 4],
             d_hat_rate_before: [0.0; 4],
         })
@@ -450,6 +457,8 @@ impl NdoSmc {
         self.matched_before = [0.0; 4];
         self.d_hat_rate = [0.0; 4];
         self.d_hat_rate_before = [0.0; 4];
+        // (The state is finite: checked before every restart.)
+        let _ = self.pid.reset(measured);
         let x = as_array(measured);
         self.shaper = Shaper::at(
             std::array::from_fn(|i| x[position_index(i)]),
@@ -565,7 +574,7 @@ impl NdoSmc {
     pub fn matched_estimate(&self) -> [f64; 4] {
         match self.config.mode {
             Mode::Ndosmc => self.matched,
-            Mode::TraditionalSmc | Mode::GainScheduledSmc => [0.0; 4],
+            Mode::TraditionalSmc | Mode::GainScheduledSmc | Mode::Pid => [0.0; 4],
         }
     }
 
@@ -573,7 +582,7 @@ impl NdoSmc {
     pub fn d_hat_rate(&self) -> [f64; 4] {
         match self.config.mode {
             Mode::Ndosmc => self.d_hat_rate,
-            Mode::TraditionalSmc | Mode::GainScheduledSmc => [0.0; 4],
+            Mode::TraditionalSmc | Mode::GainScheduledSmc | Mode::Pid => [0.0; 4],
         }
     }
 
@@ -624,9 +633,23 @@ impl NdoSmc {
         }
         let time = self.time;
         self.time = t;
+        // The PID's integrators move with the sample and reference the applied output was
+        // computed from: the one taken in before this step with predicted timing.
+        let pid_inputs = |c: &Self| -> (State, ReferenceSample) {
+            let (x, _) = c.plant_state_now(&[0.0; 4]);
+            (x, c.reference_over(c.last_step).at(c.time))
+        };
+        let mut pid_sample = (self.config.mode == Mode::Pid && !self.output_reads_measurement())
+            .then(|| pid_inputs(self));
         if let Err(e) = self.observe() {
             self.time = time;
             return Err(e);
+        }
+        if self.config.mode == Mode::Pid && pid_sample.is_none() {
+            pid_sample = Some(pid_inputs(self));
+        }
+        if let Some((x, reference)) = &pid_sample {
+            self.pid.advance(x, reference, &applied, h)?;
         }
         let reference = self.reference_over(h);
         let gains = self.config.tracking_gains();
@@ -789,7 +812,7 @@ impl NdoSmc {
     fn estimate_in_use(&self) -> [f64; 4] {
         match self.config.mode {
             Mode::Ndosmc => self.observer.estimate(),
-            Mode::TraditionalSmc | Mode::GainScheduledSmc => [0.0; 4],
+            Mode::TraditionalSmc | Mode::GainScheduledSmc | Mode::Pid => [0.0; 4],
         }
     }
 
@@ -862,11 +885,24 @@ impl NdoSmc {
         let nominal = self.nominal.control(self.time, &reference_model, &gains)?;
         let d_hat = self.estimate_in_use();
         let (x, sample_age) = self.plant_state_now(&d_hat);
+        if config.mode == Mode::Pid {
+            let command = self.pid.output(&x, &reference)?;
+            return Ok(ControlOutput {
+                u: command.u,
+                d_hat,
+                reference,
+                nominal: self.nominal.state,
+                s: nominal.s,
+                delta: command.error,
+                gain: [0.0; 4],
+                sample_age,
+            });
+        }
         let target = match config.mode {
             // The traditional SMC tracks the reference itself: its "nominal trajectory" is
             // the reference and its desired acceleration is ref''.
             Mode::TraditionalSmc => Target::Reference(&reference),
-            Mode::GainScheduledSmc | Mode::Ndosmc => Target::Nominal(&nominal.u),
+            Mode::GainScheduledSmc | Mode::Ndosmc | Mode::Pid => Target::Nominal(&nominal.u),
         };
         let LawOutput { u, delta, gain } = self.actual_system_law(&x, target, &d_hat)?;
         if !u
@@ -944,7 +980,7 @@ impl NdoSmc {
         }
         let disturbance_term: [f64; 4] = std::array::from_fn(|i| match config.mode {
             Mode::Ndosmc => (config.c[i] + config.h[i]) * config.bounds.observer_error[i],
-            Mode::TraditionalSmc | Mode::GainScheduledSmc => {
+            Mode::TraditionalSmc | Mode::GainScheduledSmc | Mode::Pid => {
                 config.c[i] * config.bounds.mismatched[i]
             }
         });
@@ -1025,6 +1061,11 @@ impl NdoSmc {
         w.values(&self.d_hat_rate_before);
         w.values(&self.shaper.value);
         w.values(&self.shaper.rate);
+        let mut pid = Vec::new();
+        self.pid.save(&mut pid);
+        for v in pid {
+            w.value(v);
+        }
     }
 
     /// Rebuilds a controller from the whole of `data` as written by [`Self::save`].
@@ -1083,10 +1124,29 @@ impl NdoSmc {
             value: r.array()?,
             rate: r.array()?,
         };
+        let mut pid = vec![0.0; PID_SERIALIZED_LEN];
+        for v in &mut pid {
+            *v = r.value()?;
+        }
+        controller.pid = CascadePid::load(&pid)?;
         if r.remaining() != 0 {
             return Err(ControlError::CorruptState("trailing data"));
         }
         Ok(controller)
+    }
+}
+
+/// The PID baseline's tuning (docs/CONTROLLER.md, "PID baseline") on the controller's
+/// nominal airframe, its thrust range scaled to that airframe's weight and within the
+/// actuators' largest thrust.
+fn pid_config(config: &ControllerConfig) -> CascadeConfig {
+    let defaults = CascadeConfig::default();
+    let scale = config.airframe.hover_thrust() / defaults.airframe.hover_thrust();
+    CascadeConfig {
+        airframe: config.airframe,
+        thrust_min: defaults.thrust_min * scale,
+        thrust_max: (defaults.thrust_max * scale).min(config.thrust_max),
+        ..defaults
     }
 }
 
@@ -1509,7 +1569,7 @@ mod tests {
         for &mode in Mode::ALL {
             assert_eq!(Mode::from_value(mode.value()), Some(mode));
         }
-        assert_eq!(Mode::from_value(3), None);
+        assert_eq!(Mode::from_value(Mode::ALL.len() as i32), None);
         assert!(ControllerConfig::default().validate().is_ok());
         assert!(ControllerConfig::paper().validate().is_ok());
     }

@@ -44,7 +44,7 @@ TAKEOFF_HEIGHT = 2.0
 class EnvelopeConfig:
     """What the envelope runs."""
 
-    modes: tuple[str, ...] = ("ndosmc", "traditional_smc")
+    modes: tuple[str, ...] = ("ndosmc", "traditional_smc", "pid")
     orders: tuple[str, ...] = ORDERS
     steps: tuple[float, ...] = STEPS
     latencies: tuple[int, ...] = LATENCIES
@@ -169,6 +169,9 @@ def run_point(point: Mapping[str, Any]) -> dict[str, Any]:
         cmds = np.column_stack([res[n] for n in ROTOR_COMMANDS])
         at_limit = np.any((cmds <= 1e-9) | (cmds >= f_max * (1 - 1e-9)), axis=1)
         row["saturated_fraction"] = float(np.mean(at_limit))
+        row["commands_within_limits"] = bool(
+            np.all(cmds >= -1e-12) and np.all(cmds <= f_max * (1 + 1e-9))
+        )
         row["status"] = "ok"
         row["error"] = ""
     except FMICallException as exc:
@@ -225,6 +228,97 @@ def worst_case(rows: Sequence[Mapping[str, Any]]) -> dict[str, dict[str, Any]]:
     return out
 
 
+#: Issue 9's bars per scenario: (steady-state, recovery, peak) for steps up to 5 ms, steady
+#: state at 10 ms; take-off within 1 cm by 3 s with no overshoot above 5 cm. A point is
+#: stable when it completed with every steady error below STABLE_LIMIT (rad or m).
+TABLE2 = (1e-3, 0.3, 0.1)
+STEADY_AT_10MS = 5e-3
+TAKEOFF_WITHIN = (0.01, 3.0, 0.05)
+STABLE_LIMIT = 0.5
+
+
+def _figure(row: Mapping[str, Any], name: str) -> float:
+    try:
+        return float(row[name])
+    except (KeyError, TypeError, ValueError):
+        return math.nan
+
+
+def _steady(row: Mapping[str, Any]) -> float:
+    return max(_figure(row, f"{c}_steady_state_error") for c in CHANNELS)
+
+
+def point_verdicts(row: Mapping[str, Any]) -> dict[str, bool]:
+    """Which of issue 9's deterministic bars one row meets (NaN figures fail)."""
+    ok = row["status"] == "ok"
+    v: dict[str, bool] = {}
+    if row["scenario"] == "paper":
+        steady = _steady(row)
+        v["stable"] = ok and steady < STABLE_LIMIT
+        if float(row["step"]) <= 5e-3:
+            v["table2"] = ok and all(
+                _figure(row, f"{c}_steady_state_error") <= TABLE2[0]
+                and _figure(row, f"{c}_recovery_time") <= TABLE2[1]
+                and _figure(row, f"{c}_overshoot") <= TABLE2[2]
+                for c in CHANNELS
+            )
+        else:
+            v["table2"] = ok and steady <= STEADY_AT_10MS
+    else:
+        final = _figure(row, "takeoff_final_error")
+        v["stable"] = ok and final < STABLE_LIMIT
+        v["takeoff"] = (
+            ok
+            and _figure(row, "takeoff_time_within_1cm") <= TAKEOFF_WITHIN[1]
+            and _figure(row, "takeoff_overshoot") <= TAKEOFF_WITHIN[2]
+        )
+    v["within_limits"] = ok and bool(row.get("commands_within_limits", False))
+    return v
+
+
+def criteria(rows: Sequence[Mapping[str, Any]]) -> dict[str, dict[str, Any]]:
+    """Per mode and bar: points met, points judged, and the points that miss it."""
+    out: dict[str, dict[str, Any]] = {}
+    for mode in sorted({r["mode"] for r in rows}):
+        bars: dict[str, Any] = {}
+        for r in (r for r in rows if r["mode"] == mode):
+            for bar, met in point_verdicts(r).items():
+                b = bars.setdefault(bar, {"met": 0, "points": 0, "missed": []})
+                b["points"] += 1
+                b["met"] += int(met)
+                if not met:
+                    b["missed"].append(
+                        {
+                            k: r[k]
+                            for k in (
+                                "scenario",
+                                "order",
+                                "step",
+                                "latency",
+                                "mass_factor",
+                                "inertia_factor",
+                            )
+                        }
+                    )
+        steady = [_steady(r) for r in rows if r["mode"] == mode and r["scenario"] == "paper"]
+        bars["worst_paper_steady_state"] = max(steady) if steady else None
+        out[mode] = bars
+    return out
+
+
+def _missed_summary(missed: Sequence[Mapping[str, Any]]) -> str:
+    """The missed points grouped by step, latency, mass and inertia (orders merged)."""
+    groups: dict[tuple[Any, ...], set[str]] = {}
+    for m in missed:
+        key = (m["scenario"], m["step"], m["latency"], m["mass_factor"], m["inertia_factor"])
+        groups.setdefault(key, set()).add(str(m["order"]))
+    parts = [
+        f"{sc} {float(st) * 1e3:g} ms lat {la} m x{ma} I x{ia} ({'/'.join(sorted(o))})"
+        for (sc, st, la, ma, ia), o in sorted(groups.items(), key=lambda kv: str(kv[0]))
+    ]
+    return "; ".join(parts) if parts else "none"
+
+
 def write_outputs(result: EnvelopeResult, out_dir: str | Path) -> list[Path]:
     """``envelope.csv`` (one line per point and mode), ``envelope.md`` and ``summary.json``."""
     out = Path(out_dir)
@@ -240,6 +334,7 @@ def write_outputs(result: EnvelopeResult, out_dir: str | Path) -> list[Path]:
         "wall_s": result.wall_s,
         "workers": result.workers,
         "worst_case": worst_case(result.rows),
+        "criteria": criteria(result.rows),
     }
     (out / "summary.json").write_text(json.dumps(summary, indent=2, default=str), "utf-8")
     lines = [
@@ -257,6 +352,26 @@ def write_outputs(result: EnvelopeResult, out_dir: str | Path) -> list[Path]:
             if k not in ("points", "completed") and v is not None
         )
         lines.append(f"| {mode} | {w['points']} | {w['completed']} | {figures} |")
+    lines += [
+        "",
+        "## Issue 9's bars (deterministic envelope)",
+        "",
+        "| mode | bar | met | missed at |",
+        "| --- | --- | --- | --- |",
+    ]
+    for mode, bars in summary["criteria"].items():
+        for bar, b in bars.items():
+            if not isinstance(b, dict):
+                continue
+            lines.append(
+                f"| {mode} | {bar} | {b['met']} / {b['points']} | {_missed_summary(b['missed'])} |"
+            )
+    worst = {m: b["worst_paper_steady_state"] for m, b in summary["criteria"].items()}
+    lines += [
+        "",
+        "Worst steady-state error of the paper scenario per mode: "
+        + ", ".join(f"{m} {v:.3g}" for m, v in worst.items() if v is not None),
+    ]
     failed = [r for r in result.rows if r["status"] != "ok"]
     if failed:
         lines += ["", "Points that did not complete:", ""]
