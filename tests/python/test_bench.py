@@ -3,8 +3,10 @@
 (c) the plain Python/NumPy closed loop and (d) its PythonFMU packages must reproduce the Rust
 FMUs driven by the fmpy master (a); in practice they agree bit for bit. The port's drift tests
 cover every branch it claims (both master orders with and without the prediction of stale
-samples, the three modes, both switching laws, matched disturbances, ``omega_r``, the smooth
-start, another ``max_step``), each to 1e-9 on all 24 signals.
+samples, both output timings, the three modes, both switching laws, the loop-bandwidth caps,
+the matched-disturbance observer and d_hat' feed-forward, the reference shaper, matched
+disturbances, ``omega_r``, the smooth start, another ``max_step``), each to 1e-9 on all 24
+signals.
 """
 
 from __future__ import annotations
@@ -82,8 +84,9 @@ MATCHED = {f"d_matched_amp{i}": a for i, a in enumerate((0.3, -0.2, 0.5, 0.4), s
 MATCHED_BOUND = {f"matched_bound{i}": abs(a) for i, a in enumerate(MATCHED.values(), start=1)}
 PORT_CASES: dict[str, tuple[dict[str, Any], dict[str, Any], str]] = {
     # name: (plant start values, controller start values, master order); the max_step case
-    # runs at a 10 ms step (3 sub-steps of 3.3 ms instead of 100 of 0.1 ms): at 1 ms, RK4 is
-    # so accurate that max_step changes the trajectory by less than the tolerance.
+    # runs at a 10 ms step (3 sub-steps of 3.3 ms instead of 100 of 0.1 ms) with the raw
+    # reference and no latency margin (PORT_BASELINE): at 1 ms, or with the default's gentler
+    # loop, RK4 is so accurate that max_step changes the trajectory by less than the tolerance.
     "default NDOSMC": ({}, {}, "gauss-seidel"),
     "paper gains, sgn": ({}, preset("paper", "ndosmc"), "gauss-seidel"),
     "traditional SMC": ({}, {"mode": "traditional_smc"}, "gauss-seidel"),
@@ -113,10 +116,58 @@ PORT_CASES: dict[str, tuple[dict[str, Any], dict[str, Any], str]] = {
     "matched disturbances": (MATCHED, MATCHED_BOUND, "gauss-seidel"),
     "omega_r": ({"omega_r": 400.0}, {"omega_r": 400.0}, "gauss-seidel"),
     "smooth start": ({"dist_smooth_start": True}, {}, "gauss-seidel"),
-    "max_step": ({"max_step": 4e-3}, {}, "gauss-seidel"),
+    "max_step": (
+        {"max_step": 4e-3},
+        {"reference_shaper": False, "latency_margin": 0.0},
+        "gauss-seidel",
+    ),
+    # The loop-bandwidth rule: at 1 ms the reaching-gain cap (2/3 of the bandwidth), at 10 ms
+    # also the surface slope (a third of it; the max_step case has the default margin there).
+    "latency margin 0": ({}, {"latency_margin": 0.0}, "gauss-seidel"),
+    "latency margin 0.5, 10 ms step": ({}, {"latency_margin": 0.5}, "gauss-seidel"),
+    # The matched-disturbance observer and the d_hat' feed-forward (on by default): off, on a
+    # matched disturbance, and a gain above half the bandwidth (capped there).
+    "matched observer off": ({}, {"matched_observer_gain": 0.0}, "gauss-seidel"),
+    "matched observer, matched disturbances, Jacobi": (
+        MATCHED,
+        MATCHED_BOUND | {"output_timing": "feedthrough"},
+        "jacobi",
+    ),
+    "matched observer gain capped by the bandwidth": (
+        {},
+        {"matched_observer_gain": 500.0},
+        "gauss-seidel",
+    ),
+    # The reference shaper (on by default): off, and other limits on every channel.
+    "reference shaper off": ({}, {"reference_shaper": False}, "gauss-seidel"),
+    "reference shaper limits": (
+        {},
+        {
+            "shaper_frequency1": 9.0,
+            "shaper_rate_max2": 0.05,
+            "shaper_accel_max3": 2.0,
+            "shaper_frequency4": 6.0,
+            "shaper_rate_max4": 0.5,
+        },
+        "gauss-seidel",
+    ),
+    "reference shaper, traditional SMC, 10 ms step": (
+        {},
+        {"mode": "traditional_smc", "latency_margin": 0.0},
+        "gauss-seidel",
+    ),
+}
+#: Cases whose branch is checked against the FMUs with these controller start values (and
+#: the base plant) instead of the defaults: the case's other settings are only its setting.
+PORT_BASELINE: dict[str, dict[str, Any]] = {
+    "max_step": {"reference_shaper": False, "latency_margin": 0.0},
 }
 PORT_STOP = 0.3
-PORT_STEP = {"max_step": 1e-2}
+PORT_STEP = {
+    "max_step": 1e-2,
+    "latency margin 0.5, 10 ms step": 1e-2,
+    "reference shaper, traditional SMC, 10 ms step": 1e-2,
+}
 #: Drift allowed between the port and the FMUs; a case's branch must move the FMUs' trajectory
 #: by more than ten times this (so a port that ignored the branch would fail).
 PORT_TOLERANCE = 1e-9
@@ -175,7 +226,18 @@ def test_numpy_port_reproduces_the_fmus(
     bad = {c: d for c, d in drift.items() if d >= PORT_TOLERANCE}
     assert not bad, (name, bad)
     if plant_extra or controller:  # the case's branch changes the trajectory
-        base = fmu_base[(order, step)]
+        if name in PORT_BASELINE:
+            base = master.run(
+                step=step,
+                stop=PORT_STOP,
+                record=list(pymodel.SIM_COLUMNS),
+                plant_params=BASE_PLANT,
+                controller_params=_enum_values(port_metadata, PORT_BASELINE[name]),
+                order=order,  # type: ignore[arg-type]
+                progress=False,
+            )
+        else:
+            base = fmu_base[(order, step)]
         moved = max(float(np.max(np.abs(fmus[c] - base[c]))) for c in fmus.columns)
         assert moved > 10 * PORT_TOLERANCE, (name, moved)
 
@@ -188,6 +250,12 @@ def test_numpy_port_refuses_what_it_does_not_cover(port_metadata: dict[str, Any]
     )
     with pytest.raises(NotImplementedError, match="reference"):
         pymodel.NdoSmcModel(ctrl, enums, {"use_external_reference": True})
+    with pytest.raises(ValueError, match="actuator stage"):
+        pymodel.NdoSmcModel(ctrl, enums, {"motor_tau_up": 0.02})
+    with pytest.raises(ValueError, match="shaper"):
+        pymodel.NdoSmcModel(ctrl, enums, {"shaper_accel_max2": 0.0})
+    with pytest.raises(ValueError, match="latency_margin"):
+        pymodel.NdoSmcModel(ctrl, enums, {"latency_margin": -1.0})
     with pytest.raises(ValueError, match="mode"):
         pymodel.NdoSmcModel(ctrl, enums, {"mode": max(enums["mode"].values()) + 1})
     with pytest.raises(KeyError, match="missing"):

@@ -9,15 +9,20 @@ as the FMUs declare them (:func:`ndosmc_sim.metadata.port_metadata`, or the
 ``fmu_metadata.json`` generated from the model descriptions when the PythonFMUs are built).
 It reads every parameter of both FMUs (:data:`PLANT_PARAMETERS`, :data:`CONTROLLER_PARAMETERS`;
 a test checks both lists against the model descriptions) and refuses what it does not
-implement: ``use_external_reference = true`` (``NotImplementedError``: the port tracks the
-paper's reference only), an enumeration value or item it does not know, a missing or an
+implement: ``use_external_reference = true`` (``NotImplementedError``: the port's raw
+reference is the paper's), the plant's real-vehicle parameters and the controller's
+measurement and actuator stages (frame, rotor-level actuation, motor time constants) off their
+start values (``ValueError``), an enumeration value or item it does not know, a missing or an
 unknown parameter (``KeyError``).
 
 Drift tests (tests/python/test_bench.py) compare it with the Rust FMUs driven by the
 project's master, to 1e-9 on all 24 signals, on short scenarios exercising each branch: the
 three modes, both switching laws, Gauss-Seidel and Jacobi order (the latter with and without
-the prediction of stale samples), matched disturbances, ``omega_r``, the smooth start and a
-``max_step`` other than the default. In practice the agreement is bit for bit.
+the prediction of stale samples), both output timings, a known measurement delay, the
+loop-bandwidth caps (default latency margin and none), the matched-disturbance observer and
+the ``d_hat'`` feed-forward (on and off), the reference shaper (on and off, and its limits),
+matched disturbances, ``omega_r``, the smooth start and a ``max_step`` other than the default.
+In practice the agreement is bit for bit.
 
 It follows ``src/physics`` and ``src/control`` operation for operation (same formulas, same
 order of floating-point operations, ``math`` for the transcendental functions, which are the
@@ -28,14 +33,22 @@ C library's as in Rust), so that it reproduces the FMUs' trajectory to round-off
   ``max_step`` takes one sub-step more, as in the FMU), inputs held, disturbance and
   time-varying airframe evaluated at the RK stage times, a sub-step split at the disturbance
   onset;
-- controller: the nominal closed loop solved in closed form per channel (``s' = -k s - eta
-  sw(s)``, ``e' = -c e + s``, with exact sliding for ``sgn``), the unbiased sampled disturbance
-  observer, the gain-scheduled actual-system SMC (boundary layer with slope floor and the
-  sampled-loop gain cap, or ``sgn``), the three modes, and the sampling semantics of the FMU (a
-  sample is consumed when it differs bitwise from the last one, at a step or, with
-  ``output_timing = feedthrough`` and before the first step, on a read; a sample taken in at
-  the latest step is predicted forward over its age, plus ``measurement_delay``, with the
-  commands applied over those intervals).
+- controller: the reference shaper (``reference_shaper``: value, rate and acceleration
+  within limits, from the initial state, acceleration held over a step; the nominal model
+  then tracks the shaped reference, extrapolated to second order within the step), the
+  nominal closed loop solved in closed form per channel (``s' = -k s - eta sw(s)``,
+  ``e' = -c e + s``, with exact sliding for ``sgn``), the unbiased sampled disturbance
+  observer, the matched-disturbance observer (``matched_observer_gain``, from the mean applied
+  command over each sample interval) and the filtered ``d_hat'`` feed-forward (both in mode
+  ndosmc only, both within half the loop bandwidth), the gain-scheduled actual-system SMC
+  (boundary layer with slope floor, or ``sgn``; the surface slope within a third of the loop
+  bandwidth of :func:`loop_bandwidth`, the reaching gains within the sampled-loop cap and
+  two thirds of that bandwidth; ``latency_margin``; the actuator lag is 0 as in the FMU with
+  generalised outputs), the three modes, and the sampling semantics of the FMU (a sample is
+  consumed when it differs bitwise from the last one, at a step or, with ``output_timing =
+  feedthrough`` and before the first step, on a read; a sample taken in at the latest step is
+  predicted forward over its age, plus ``measurement_delay``, with the commands applied over
+  those intervals and the matched estimate).
 
 State vectors are NumPy arrays ``[phi, dphi, theta, dtheta, psi, dpsi, z, dz]``; per-channel
 quantities are NumPy arrays of length 4 (roll, pitch, yaw, altitude). Scalars that the
@@ -101,6 +114,7 @@ PLANT_REAL_VEHICLE_PARAMETERS: tuple[str, ...] = (
     *("noise_rates", "noise_position", "noise_velocity", "noise_specific_force"),
 )
 
+_SHAPER = ("shaper_frequency", "shaper_rate_max", "shaper_accel_max")
 _GAINS = (
     *("c", "k", "eta", "lambda", "h", "boundary", "nominal_boundary", "max_switching_slope"),
     *("rho", "observer_error_bound", "mismatched_bound", "matched_bound", "epsilon"),
@@ -108,19 +122,21 @@ _GAINS = (
 #: The NdoSmcController FMU's parameters the port reads (all of them).
 CONTROLLER_PARAMETERS: tuple[str, ...] = (
     *("mode", "switching", "use_external_reference", "predict_stale_samples", "output_timing"),
-    "measurement_delay",
+    *("measurement_delay", "latency_margin", "matched_observer_gain", "reference_shaper"),
+    *(f"{g}{i}" for g in _SHAPER for i in range(1, 5)),
     *(f"{g}{i}" for g in _GAINS for i in range(1, 5)),
     *("m", "g", "Jr", "Ixx", "Iyy", "Izz", "l", "omega_r", "sampled_gain_limit"),
 )
 #: The NdoSmcController FMU's measurement- and actuator-stage parameters: the port covers the
 #: paper's z-up measurement and generalised outputs only, accepts these at the caller's start
-#: values and refuses any other value.
+#: values and refuses any other value. (With generalised outputs the FMU's ``actuator_lag`` of
+#: the loop-bandwidth rule is 0, which is what the port uses.)
 CONTROLLER_ACTUATOR_PARAMETERS: tuple[str, ...] = (
     *("frame", "actuation", "layout"),
     *(f"rotor_arm{i}" for i in range(1, 5)),
     *(f"rotor_spin{i}" for i in range(1, 5)),
     *("thrust_factor", "drag_factor", "rotor_speed_min", "rotor_speed_max", "pwm_min"),
-    "pwm_max",
+    *("pwm_max", "motor_tau_up", "motor_tau_down", "motor_tau_target"),
 )
 
 #: Enumeration-typed controller parameters and the item names the port implements; the values
@@ -413,6 +429,56 @@ def paper_reference(t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     )
 
 
+#: A reference model: ``None`` for the paper's reference, else ``(time, value, rate, accel)``, a
+#: sample set at ``time`` and extrapolated to second order (``Reference::External``).
+RefModel = tuple[float, np.ndarray, np.ndarray, np.ndarray] | None
+
+
+def _reference_at(model: RefModel, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``Reference::at``: the paper's reference, or the sample extrapolated by ``t - time``."""
+    if model is None:
+        return paper_reference(t)
+    time, value, rate, accel = model
+    dt = t - time
+    return value + dt * rate + 0.5 * dt * dt * accel, rate + dt * accel, accel
+
+
+def loop_bandwidth(step: float, latency_margin: float, actuator_lag: float) -> float:
+    """The actual-system loop's largest crossover (rad/s) for a communication step ``step``,
+    ``latency_margin`` samples of unknown latency and a first-order actuator lag (s)
+    (src/control/smc.rs: the same cost, budget and bisection, so the same bits)."""
+    delay = step * (0.5 + max(latency_margin, 0.0))
+    tau = max(actuator_lag, 0.0)
+    if not (math.isfinite(delay) and math.isfinite(tau)) or (delay <= 0.0 and tau <= 0.0):
+        return math.inf
+    budget = 0.85
+
+    def cost(w: float) -> float:
+        return 2.0 * w * delay + math.atan(2.0 * w * tau)
+
+    lo, hi = 0.0, 1.0
+    while cost(hi) < budget:
+        hi *= 2.0
+        if hi > 1e9:
+            return math.inf
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if cost(mid) < budget:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+def _clamp(x: float, lo: float, hi: float) -> float:
+    """``f64::clamp`` (``lo <= hi``)."""
+    if x < lo:
+        return lo
+    if x > hi:
+        return hi
+    return x
+
+
 def _switch(boundary_layer: bool, sigma: np.ndarray, width: np.ndarray) -> np.ndarray:
     """``sat(sigma/width)`` where the law is the boundary layer and ``width > 0``, else ``sgn``."""
     if not boundary_layer:
@@ -482,6 +548,14 @@ class _Config:
     sampled_gain_limit: float
     feedthrough: bool
     measurement_delay: float
+    latency_margin: float
+    matched_gain: float
+    reference_shaper: bool
+    shaper_frequency: tuple[float, ...]
+    shaper_rate_max: tuple[float, ...]
+    shaper_accel_max: tuple[float, ...]
+    #: the actuators' first-order lag of the loop-bandwidth rule: 0 with generalised outputs
+    actuator_lag: float = 0.0
     coef: tuple[float, ...] = field(default=())
 
 
@@ -527,6 +601,12 @@ class NdoSmcModel:
             sampled_gain_limit=float(p["sampled_gain_limit"]),
             feedthrough=_item(enumerations, "output_timing", p["output_timing"]) == "feedthrough",
             measurement_delay=float(p["measurement_delay"]),
+            latency_margin=float(p["latency_margin"]),
+            matched_gain=float(p["matched_observer_gain"]),
+            reference_shaper=bool(p["reference_shaper"]),
+            shaper_frequency=tuple(_channels(p, "shaper_frequency").tolist()),
+            shaper_rate_max=tuple(_channels(p, "shaper_rate_max").tolist()),
+            shaper_accel_max=tuple(_channels(p, "shaper_accel_max").tolist()),
         )
         cfg.coef = cfg.airframe.coefficients()
         self._validate(cfg)
@@ -551,8 +631,19 @@ class NdoSmcModel:
         self.latest = ObserverPoint(0.0, np.zeros(N_STATES), np.zeros(4))
         self.held_u = np.zeros(4)
         self.last_step = 0.0
+        #: loop_bandwidth at last_step (infinite before the first step)
+        self.bandwidth = math.inf
         #: (start, end, u) of the applied commands, oldest first
         self.applied: list[tuple[float, float, np.ndarray]] = []
+        #: matched-disturbance estimate and filtered d_hat' after the latest sample and after
+        #: the one before
+        self.matched = np.zeros(4)
+        self.matched_before = np.zeros(4)
+        self.d_hat_rate = np.zeros(4)
+        self.d_hat_rate_before = np.zeros(4)
+        #: the reference shaper's values and rates per channel
+        self.shaper_value = [0.0] * 4
+        self.shaper_rate = [0.0] * 4
 
     @staticmethod
     def _validate(cfg: _Config) -> None:
@@ -566,8 +657,20 @@ class NdoSmcModel:
                 raise ValueError(f"invalid controller parameter: {name}")
         if not (math.isfinite(cfg.sampled_gain_limit) and cfg.sampled_gain_limit >= 0.0):
             raise ValueError("invalid controller parameter: sampled_gain_limit (finite, >= 0)")
-        if not (math.isfinite(cfg.measurement_delay) and cfg.measurement_delay >= 0.0):
-            raise ValueError("invalid controller parameter: measurement_delay (finite, >= 0)")
+        for value, name in (
+            (cfg.measurement_delay, "measurement_delay"),
+            (cfg.latency_margin, "latency_margin"),
+            (cfg.actuator_lag, "actuator_lag"),
+            (cfg.matched_gain, "matched_observer_gain"),
+        ):
+            if not (math.isfinite(value) and value >= 0.0):
+                raise ValueError(f"invalid controller parameter: {name} (finite, >= 0)")
+        limits = (*cfg.shaper_frequency, *cfg.shaper_rate_max, *cfg.shaper_accel_max)
+        if not all(math.isfinite(v) and v > 0.0 for v in limits):
+            raise ValueError(
+                "invalid controller parameter: shaper frequency, rate and acceleration limits "
+                "(finite, > 0)"
+            )
         if not cfg.airframe.is_physical():
             raise ValueError("invalid controller parameter: nominal airframe")
         if not np.all((cfg.rho >= 0.0) & (cfg.rho < 1.0)):
@@ -646,8 +749,13 @@ class NdoSmcModel:
             raise ValueError(f"invalid step size {h}")
         self.time = t
         self._consume()
-        self._advance_nominal(self.time, h)
+        reference = self._reference_over(h)
+        self._advance_nominal(self.time, h, reference)
+        if reference is not None and self.cfg.reference_shaper:
+            self._shaper_advance(reference[3], h)
         self.held_u = np.array(applied, dtype=float)
+        if h != self.last_step:
+            self.bandwidth = self._bandwidth_at(h)
         self.last_step = h
         self.applied.append((self.time, self.time + h, self.held_u))
         if len(self.applied) > APPLIED_HISTORY:
@@ -667,7 +775,14 @@ class NdoSmcModel:
         self.latest = ObserverPoint(self.time, measured.copy(), np.zeros(4))
         self.held_u = np.array([0.0, 0.0, 0.0, self.cfg.airframe.m * self.cfg.airframe.g])
         self.last_step = 0.0
+        self.bandwidth = math.inf
         self.applied = []
+        self.matched = np.zeros(4)
+        self.matched_before = np.zeros(4)
+        self.d_hat_rate = np.zeros(4)
+        self.d_hat_rate_before = np.zeros(4)
+        self.shaper_value = measured[0::2].tolist()
+        self.shaper_rate = measured[1::2].tolist()
 
     def _consume(self) -> None:
         m = self.measurement
@@ -679,6 +794,19 @@ class NdoSmcModel:
         if not self.advanced:
             self._restart_from(measured)
             return
+        # The matched estimate moves with the observer: forward from the latest sample, or,
+        # for a corrected sample at the same time, again from the anchor.
+        start: ObserverPoint | None
+        if self.time > self.latest.time:
+            self.matched_before = self.matched
+            self.d_hat_rate_before = self.d_hat_rate
+            start = self.latest
+        elif self.anchor is not None and self.time > self.anchor.time:
+            start = self.anchor
+        else:
+            start = None
+        if start is not None:
+            self.matched = self._matched_update(start, self.time, measured)
         if self.time > self.latest.time:
             self.anchor = self.latest
             self.latest = self._update(self.latest, self.time, measured)
@@ -686,6 +814,111 @@ class NdoSmcModel:
             self.latest = self._update(self.anchor, self.time, measured)
         else:
             self.latest = ObserverPoint(self.time, measured, self.latest.estimate)
+        if start is not None:
+            self.d_hat_rate = self._d_hat_rate_update(start)
+
+    def _observer_filter_gain(self) -> float:
+        """The matched observer's (and the d_hat' filter's) gain: within half the bandwidth."""
+        return min(self.cfg.matched_gain, 0.5 * self.bandwidth)
+
+    def _mean_over(self, start: float, end: float) -> np.ndarray | None:
+        """``AppliedHistory::mean_over``: the time-weighted mean command over ``[start, end]``,
+        or ``None`` if the history does not cover it."""
+        span = end - start
+        if not span > 0.0:
+            return None
+        tolerance = TIME_TOLERANCE * (1.0 + abs(end))
+        applied = self.applied
+        if not applied or applied[0][0] > start + tolerance or applied[-1][1] < end - tolerance:
+            return None
+        # Only the intervals that overlap add (the others are skipped, as there), oldest first.
+        first = len(applied)
+        while first > 0 and applied[first - 1][1] > start:
+            first -= 1
+        total = np.zeros(4)
+        for begin, finish, u in applied[first:]:
+            overlap = min(finish, end) - max(begin, start)
+            if overlap > 0.0:
+                total = total + overlap * u
+        return total / span
+
+    def _matched_update(self, start: ObserverPoint, time: float, sample: np.ndarray) -> np.ndarray:
+        """The matched estimate after the interval from ``start`` to ``sample`` at ``time``: the
+        measured mean rate acceleration minus the nominal model's with the mean applied command,
+        through the exact step of ``m' = g (residual - m)``."""
+        gain = self._observer_filter_gain()
+        interval = time - start.time
+        if not (gain > 0.0 and interval > 0.0):
+            return self.matched_before
+        delay = self.cfg.measurement_delay
+        u = self._mean_over(start.time - delay, time - delay)
+        if u is None:
+            return self.matched_before
+        mid = (start.sample + sample) * 0.5
+        drift, input_gain = _drift_gain(self.cfg.coef, mid.tolist())
+        blend = -math.expm1(-gain * interval)
+        residual = (sample[1::2] - start.sample[1::2]) / interval - (drift + input_gain * u)
+        m = self.matched_before
+        return _filtered(m, blend, residual)
+
+    def _d_hat_rate_update(self, start: ObserverPoint) -> np.ndarray:
+        """The filtered rate of ``d_hat`` after the observer's update from ``start``."""
+        gain = self._observer_filter_gain()
+        latest = self.latest
+        interval = latest.time - start.time
+        if not (gain > 0.0 and interval > 0.0):
+            return self.d_hat_rate_before
+        blend = -math.expm1(-gain * interval)
+        rate = (latest.estimate - start.estimate) / interval
+        return _filtered(self.d_hat_rate_before, blend, rate)
+
+    def _bandwidth_at(self, step: float) -> float:
+        if step > 0.0:
+            return loop_bandwidth(step, self.cfg.latency_margin, self.cfg.actuator_lag)
+        return math.inf
+
+    def _reference_over(self, step: float) -> RefModel:
+        """The reference the law tracks now: the shaped one when ``reference_shaper`` (its
+        acceleration held over a step of ``step``), else the paper's."""
+        if not self.cfg.reference_shaper:
+            return None
+        value, rate, accel = self._shaper_sample(paper_reference(self.time), step)
+        return (self.time, np.array(value), np.array(rate), np.array(accel))
+
+    def _shaper_sample(
+        self, raw: tuple[np.ndarray, np.ndarray, np.ndarray], step: float
+    ) -> tuple[list[float], list[float], list[float]]:
+        """``Shaper::sample``: the shaped reference now, towards ``raw``."""
+        cfg = self.cfg
+        raw_value, raw_rate, raw_accel = (r.tolist() for r in raw)
+        value, rate = self.shaper_value, self.shaper_rate
+        accel = [0.0] * 4
+        for i in range(4):
+            w, v_max, a_max = (
+                cfg.shaper_frequency[i],
+                cfg.shaper_rate_max[i],
+                cfg.shaper_accel_max[i],
+            )
+            e = raw_value[i] - value[i]
+            approach = min(min(w * abs(e), math.sqrt(2.0 * a_max * abs(e))), v_max)
+            v_des = raw_rate[i] + math.copysign(approach, e)
+            a = _clamp(raw_accel[i] + 4.0 * w * (v_des - rate[i]), -a_max, a_max)
+            if step > 0.0:
+                # the rate at the end of the step within the limit
+                bound = max(v_max, abs(raw_rate[i]))
+                v_end = _clamp(rate[i] + step * a, -bound, bound)
+                a = _clamp((v_end - rate[i]) / step, -a_max, a_max)
+            accel[i] = a
+        return list(value), list(rate), accel
+
+    def _shaper_advance(self, accel: np.ndarray, step: float) -> None:
+        """``Shaper::advance``: over ``step`` with ``accel`` held."""
+        a = accel.tolist()
+        value, rate = self.shaper_value, self.shaper_rate
+        self.shaper_value = [
+            value[i] + (step * rate[i] + 0.5 * step * step * a[i]) for i in range(4)
+        ]
+        self.shaper_rate = [rate[i] + step * a[i] for i in range(4)]
 
     def _update(self, start: ObserverPoint, time: float, sample: np.ndarray) -> ObserverPoint:
         interval = time - start.time
@@ -719,11 +952,11 @@ class NdoSmcModel:
         )
         return accel / gain, s, drift, gain
 
-    def _advance_nominal(self, t: float, h: float) -> None:
+    def _advance_nominal(self, t: float, h: float, reference: RefModel) -> None:
         """The nominal closed loop over ``[t, t + h]`` in closed form, channel by channel."""
         cfg = self.cfg
-        v0, r0, _ = paper_reference(t)
-        v1, r1, _ = paper_reference(t + h)
+        v0, r0, _ = _reference_at(reference, t)
+        v1, r1, _ = _reference_at(reference, t + h)
         x = self.nominal.tolist()
         start_value, start_rate = v0.tolist(), r0.tolist()
         end_value, end_rate = v1.tolist(), r1.tolist()
@@ -764,6 +997,7 @@ class NdoSmcModel:
         )
         if not covered:
             return latest.sample, age
+        matched = self._matched_in_use()
         x = latest.sample.copy()
         start = taken
         for begin, end, u in applied[first:]:
@@ -772,7 +1006,7 @@ class NdoSmcModel:
             if horizon <= 0.0:
                 continue
             drift, gain = _drift_gain(self.cfg.coef, x.tolist())
-            accel = drift + gain * u
+            accel = drift + gain * u + matched
             x[0::2] += horizon * (x[1::2] + d_hat) + 0.5 * horizon * horizon * accel
             x[1::2] += horizon * accel
         if not np.all(np.isfinite(x)):
@@ -801,9 +1035,13 @@ class NdoSmcModel:
         switching = np.where(in_layer, k * sat, k * np.sign(delta))
         return scale * lam * delta + switching
 
+    def _matched_in_use(self) -> np.ndarray:
+        return self.matched if self.cfg.mode == "ndosmc" else _ZEROS4
+
     def _compute(self) -> ControlOutput:
         cfg = self.cfg
-        ref = paper_reference(self.time)
+        # the step the output is held over is the last one (the same in a fixed-step run)
+        ref = _reference_at(self._reference_over(self.last_step), self.time)
         u_n, s, drift_n, gain_n = self._tracking(self.nominal, ref)
         d_hat = self.latest.estimate if cfg.mode == "ndosmc" else np.zeros(4)
         x, age = self._state_now(d_hat)
@@ -815,9 +1053,16 @@ class NdoSmcModel:
         else:
             xn = self.nominal
             position, rate, accel = xn[0::2], xn[1::2], gain_n * u_n + drift_n
+        if cfg.mode == "ndosmc":
+            matched, d_rate = self.matched, self.d_hat_rate
+        else:
+            matched = d_rate = _ZEROS4
+        # the surface slope within the loop's bandwidth (a third of the crossover)
+        slope_limit = self.bandwidth / 3.0 if self.last_step > 0.0 else math.inf
+        c = np.minimum(cfg.c, slope_limit)
         rate_error = x[1::2] + d_hat - rate
-        delta = cfg.c * (x[0::2] - position) + rate_error
-        equivalent = accel - drift - cfg.c * rate_error
+        delta = c * (x[0::2] - position) + rate_error
+        equivalent = accel - drift - c * rate_error - matched - d_rate
         # gain schedule K(x)
         da1, da2, da3, da4, da5 = self._da
         dphi, dtheta, dpsi = abs(xs[1]), abs(xs[3]), abs(xs[5])
@@ -834,12 +1079,34 @@ class NdoSmcModel:
             self._disturbance_term + drift_bound + self._beta * np.abs(equivalent) + cfg.matched
         )
         k = uncovered / self._one_minus_beta + cfg.epsilon
-        gain_cap = cfg.sampled_gain_limit / self.last_step if self.last_step > 0.0 else 0.0
+        if self.last_step > 0.0:
+            limit = cfg.sampled_gain_limit
+            sampled = limit / self.last_step if limit > 0.0 else math.inf
+            cap = min(sampled, 2.0 / 3.0 * self.bandwidth)
+            gain_cap = cap if math.isfinite(cap) else 0.0
+        else:
+            gain_cap = 0.0
         reaching = self._reaching(k, delta, gain_cap)
         u = (equivalent - reaching) / gain
         if not (np.all(np.isfinite(u)) and np.all(np.isfinite(delta)) and np.all(np.isfinite(k))):
             raise ValueError("non-finite value in control output")
         return ControlOutput(u, d_hat, ref[0], self.nominal, s, delta, k, age)
+
+
+_ZEROS4 = np.zeros(4)
+
+
+def _filtered(before: np.ndarray, blend: float, target: np.ndarray) -> np.ndarray:
+    """``before + blend (target - before)`` per channel, ``before`` where ``target`` is not
+    finite."""
+    if np.all(np.isfinite(target)):
+        return before + blend * (target - before)
+    return np.array(
+        [
+            b + blend * (t - b) if math.isfinite(t) else b
+            for b, t in zip(before.tolist(), target.tolist(), strict=True)
+        ]
+    )
 
 
 def _error_after(e0: float, amplitude: float, a: float, offset: float, c: float, t: float) -> float:
