@@ -68,7 +68,8 @@ def test_held_measurement_gives_finite_outputs(controller_fmu: Path, mode: str) 
         output_interval=1e-3,
         input=table,
         output=outputs,
-        start_values={"mode": mode_value(mode, controller_fmu)},
+        # the raw reference (the paper's) in use, not the shaped one
+        start_values={"mode": mode_value(mode, controller_fmu), "reference_shaper": False},
         fmi_type="CoSimulation",
     )
     for n in outputs:

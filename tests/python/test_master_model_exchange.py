@@ -299,11 +299,13 @@ def test_the_plant_outputs_at_t0_reflect_the_inputs_set_in_initialization(
     master: ClosedLoopMaster, interface: str, plant_info
 ) -> None:
     """der(true_dz) at t_0 is U4(t_0)*cos(phi0)*cos(theta0)/m - g with the controller's U4(t_0),
-    not the start value of U4 (hover thrust, der(dz) ~ 0)."""
+    not the start value of U4 (hover thrust, der(dz) ~ 0); the raw 2 m set-point (no reference
+    shaper) makes the two differ clearly."""
     params = {"dist_enabled": False, "inertia_enabled": False, "phi0": 0.1, "z0": 0.2}
     res = master.run(
         stop=0.01,
         plant_params=params,
+        controller_params={"reference_shaper": False},
         record=["der(true_dz)"],
         plant_interface=interface,
         solver="rk4",
