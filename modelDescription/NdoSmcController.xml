@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{57848d4d-74fe-3b6b-67a7-a2a7675d7cce}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{bf174f68-102b-426d-8d05-a2a1af6aaf4a}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NdoSmcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -57,6 +57,7 @@
         <Item name="traditional_smc" value="0" description="Eq. 13 applied directly to the measured plant (no nominal model, no observer), with the robust reaching law lambda*s + K(x)*sgn(s): the baseline of Remark 3, whose steady error is about d/c."/>
         <Item name="gain_scheduled_smc" value="1" description="The actual-system SMC tracking the nominal model with d_hat = 0."/>
         <Item name="ndosmc" value="2" description="The actual-system SMC with the disturbance observer (the paper&apos;s NDOSMC)."/>
+        <Item name="pid" value="3" description="The baseline users would pick instead: a PX4-style cascade (angle and altitude PI over a rate PID with feed-forward, `crate::control::cascade`), with the same measurement stage, reference shaper, prediction and actuator stage."/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="SwitchingLaw" description="Realisation of sgn in both the nominal and the actual-system law.">

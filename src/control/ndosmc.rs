@@ -201,6 +201,9 @@ impl ControllerConfig {
             output_timing: OutputTiming::Feedthrough,
             matched_gain: 0.0,
             reference_shaper: false,
+            // The paper's loop has no latency to allow for: its gains stay as they are
+            // (the bandwidth rule then binds only at steps of tens of milliseconds).
+            latency_margin: 0.0,
             ..Self::default()
         }
     }

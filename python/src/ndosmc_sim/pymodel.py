@@ -137,6 +137,7 @@ CONTROLLER_ACTUATOR_PARAMETERS: tuple[str, ...] = (
     *(f"rotor_spin{i}" for i in range(1, 5)),
     *("thrust_factor", "drag_factor", "rotor_speed_min", "rotor_speed_max", "pwm_min"),
     *("pwm_max", "motor_tau_up", "motor_tau_down", "motor_tau_target"),
+    *("attitude_input", "rate_input", "velocity_input"),
 )
 
 #: Enumeration-typed controller parameters and the item names the port implements; the values
