@@ -14,6 +14,7 @@ macro_rules! for_each_fmu {
             quadrotor::QuadrotorFmu = "src/models/quadrotor/variables.rs" in "quadrotor_fmu";
             controller::ControllerFmu = "src/models/controller/variables.rs" in "ndosmc_controller_fmu";
             dahlquist::DahlquistFmu = "src/models/dahlquist/variables.rs" in "dahlquist_fmu" (test);
+            ned_quad_x::NedQuadXFmu = "src/models/ned_quad_x/variables.rs" in "ned_quad_x_fmu" (test);
         }
     };
 }
