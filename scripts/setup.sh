@@ -2,7 +2,8 @@
 # Everything the project needs, from a fresh Debian machine with Rust and Python 3:
 #   1. Debian packages (libclang-dev for fmi-sys's bindgen, libtbb12 for ecospy, python3-venv)
 #      when missing;
-#   2. both FMUs built in release mode and packaged into dist/;
+#   2. both FMUs built in release mode and packaged into dist/ (the test models, such as the
+#      third-party plant NedQuadX, into target/test-fmus/);
 #   3. the Python virtual environment .venv with every dependency pinned.
 # Idempotent and quick when nothing changed.
 set -euo pipefail
@@ -28,5 +29,7 @@ command -v cargo >/dev/null || { echo "setup: cargo not found (install Rust with
 echo "setup: building the FMUs (release)"
 cargo build --release --workspace --locked
 cargo run --release --locked --bin fmu-pack -- --out "$root/dist"
+# The test models (not shipped), for the Python tests: target/test-fmus/<Model>.fmu.
+cargo run --release --locked --bin fmu-pack -- --test-models --out "$root/target/test-fmus"
 
 bash "$root/scripts/python-env.sh"

@@ -1,9 +1,10 @@
 //! Packages the built shared libraries into `.fmu` archives.
 //!
 //! ```text
-//! fmu-pack [--lib-dir DIR] [--out DIR] [--all]
+//! fmu-pack [--lib-dir DIR] [--out DIR] [--all | --test-models]
 //!                                           write DIR/<Model>.fmu for every shipped model
-//!                                           (--all: the layer's test models too)
+//!                                           (--all: the test models too; --test-models: only
+//!                                           the test models, for the Python tests)
 //! fmu-pack --model-descriptions DIR         write DIR/<Model>.xml (the committed copies)
 //! fmu-pack --presets DIR                    write DIR/paper_preset.json, the paper's controller gains
 //! ```
@@ -70,6 +71,7 @@ fn run(args: &[String]) -> Result<(), String> {
     let mut descriptions_dir = None;
     let mut presets_dir = None;
     let mut all = false;
+    let mut tests_only = false;
     let mut rest = args.iter();
     while let Some(flag) = rest.next() {
         let mut value = || {
@@ -83,9 +85,10 @@ fn run(args: &[String]) -> Result<(), String> {
             "--model-descriptions" => descriptions_dir = Some(value()?),
             "--presets" => presets_dir = Some(value()?),
             "--all" => all = true,
+            "--test-models" => tests_only = true,
             "-h" | "--help" => {
                 println!(
-                    "fmu-pack [--lib-dir DIR] [--out DIR] [--all] | fmu-pack --model-descriptions DIR | fmu-pack --presets DIR"
+                    "fmu-pack [--lib-dir DIR] [--out DIR] [--all | --test-models] | fmu-pack --model-descriptions DIR | fmu-pack --presets DIR"
                 );
                 return Ok(());
             }
@@ -111,7 +114,17 @@ fn run(args: &[String]) -> Result<(), String> {
         return Ok(());
     }
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
-    for source in MODELS.iter().filter(|m| m.shipped || all) {
+    if all && tests_only {
+        return Err("--all and --test-models exclude each other".into());
+    }
+    let wanted = |m: &&Fmu| {
+        if tests_only {
+            !m.shipped
+        } else {
+            m.shipped || all
+        }
+    };
+    for source in MODELS.iter().filter(wanted) {
         let path = write_fmu(source, &lib_dir, &out_dir)?;
         println!("wrote {}", path.display());
     }
