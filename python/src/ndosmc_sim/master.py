@@ -38,6 +38,9 @@ inline; ``fmi_calls="fmpy"`` goes through fmpy's ``FMU2Slave.fmi2*`` wrappers in
 convert every argument through ``argtypes`` and re-check the status in Python: about twice the
 per-call overhead, see ``ndosmc bench``).
 
+:func:`simulate_open_loop` hosts one plant alone, whatever its variable names, with constant
+inputs, the same way (Co-Simulation or Model Exchange on the same grid and integrators).
+
 Hooks: ``measurement_transform(t, x)`` replaces the measurement the controller receives (e.g.
 sensor noise, see :func:`gaussian_noise`); the result records the true plant outputs.
 ``on_log(instance, status, category, message)`` receives the FMUs' log messages of a run
@@ -351,6 +354,72 @@ def _time_grid(
     return times, steps
 
 
+def _open_side(
+    side: _Side,
+    start: float,
+    stop: float | None,
+    params: Mapping[str, ParamValue],
+    capture_log: bool = False,
+    interface: PlantInterface = "CoSimulation",
+    call_logger: CallLogger | None = None,
+) -> FMU2Slave | FMU2Model:
+    """Instantiate ``side`` with ``interface``, set up the experiment and the start values,
+    enter initialization mode (the caller sets inputs, then exits it)."""
+    md = side.info.md
+    cls: type[FMU2Slave] | type[FMU2Model]
+    if interface == "CoSimulation":
+        cls, desc = FMU2Slave, md.coSimulation
+    else:
+        cls, desc = FMU2Model, md.modelExchange
+    logger = None
+    if call_logger is not None:
+        role = side.role
+
+        def logger(message: str) -> None:
+            call_logger(role, message)
+
+    fmu = cls(
+        guid=md.guid,
+        unzipDirectory=side.unzipdir,
+        modelIdentifier=desc.modelIdentifier,
+        instanceName=side.role,
+        fmiCallLogger=logger,
+    )
+    fmu.instantiate(callbacks=_LogDispatch.callbacks() if capture_log else None)
+    side.slave = fmu
+    fmu.setupExperiment(startTime=start, stopTime=stop)
+    if params:
+        apply_values(fmu, side.info, params)
+    fmu.enterInitializationMode()
+    return fmu
+
+
+def _plant_interfaces(info: FmuInfo) -> tuple[PlantInterface, ...]:
+    """The FMI interfaces an FMU offers (``CoSimulation`` first)."""
+    md = info.md
+    out: list[PlantInterface] = []
+    if md.coSimulation is not None:
+        out.append("CoSimulation")
+    if md.modelExchange is not None:
+        out.append("ModelExchange")
+    return tuple(out)
+
+
+def _resolve_interface(info: FmuInfo, requested: PlantInterface | None) -> PlantInterface:
+    """``requested``, checked against the FMU; ``None``: Co-Simulation if offered, else
+    Model Exchange."""
+    offered = _plant_interfaces(info)
+    if requested is None:
+        return offered[0]
+    if requested not in ("CoSimulation", "ModelExchange"):
+        raise ValueError(f"unknown plant_interface {requested!r}")
+    if requested not in offered:
+        raise ValueError(
+            f"{info.path.name} does not offer {requested} (it offers {', '.join(offered)})"
+        )
+    return requested
+
+
 class ClosedLoopMaster:
     """Extracts the two FMUs once; each :meth:`run` instantiates fresh FMU instances.
 
@@ -457,28 +526,12 @@ class ClosedLoopMaster:
     # -- running --------------------------------------------------------------------------
     def plant_interfaces(self) -> tuple[PlantInterface, ...]:
         """The FMI interfaces the plant FMU offers (``CoSimulation`` first)."""
-        md = self.plant_info.md
-        out: list[PlantInterface] = []
-        if md.coSimulation is not None:
-            out.append("CoSimulation")
-        if md.modelExchange is not None:
-            out.append("ModelExchange")
-        return tuple(out)
+        return _plant_interfaces(self.plant_info)
 
     def resolve_plant_interface(self, requested: PlantInterface | None = None) -> PlantInterface:
         """``requested``, checked against the plant FMU; ``None``: Co-Simulation if the plant
         offers it, else Model Exchange."""
-        offered = self.plant_interfaces()
-        if requested is None:
-            return offered[0]
-        if requested not in ("CoSimulation", "ModelExchange"):
-            raise ValueError(f"unknown plant_interface {requested!r}")
-        if requested not in offered:
-            raise ValueError(
-                f"{self.plant_path.name} does not offer {requested} (it offers "
-                f"{', '.join(offered)})"
-            )
-        return requested
+        return _resolve_interface(self.plant_info, requested)
 
     def _open(
         self,
@@ -492,33 +545,7 @@ class ClosedLoopMaster:
     ) -> FMU2Slave | FMU2Model:
         """Instantiate ``side``, set up the experiment and the start values, enter
         initialization mode (the caller sets inputs, then exits it)."""
-        md = side.info.md
-        cls: type[FMU2Slave] | type[FMU2Model]
-        if interface == "CoSimulation":
-            cls, desc = FMU2Slave, md.coSimulation
-        else:
-            cls, desc = FMU2Model, md.modelExchange
-        logger = None
-        if call_logger is not None:
-            role = side.role
-
-            def logger(message: str) -> None:
-                call_logger(role, message)
-
-        fmu = cls(
-            guid=md.guid,
-            unzipDirectory=side.unzipdir,
-            modelIdentifier=desc.modelIdentifier,
-            instanceName=side.role,
-            fmiCallLogger=logger,
-        )
-        fmu.instantiate(callbacks=_LogDispatch.callbacks() if capture_log else None)
-        side.slave = fmu
-        fmu.setupExperiment(startTime=start, stopTime=stop)
-        if params:
-            apply_values(fmu, side.info, params)
-        fmu.enterInitializationMode()
-        return fmu
+        return _open_side(side, start, stop, params, capture_log, interface, call_logger)
 
     def _instantiate(
         self,
@@ -893,3 +920,101 @@ def simulate_closed_loop(
     """One-shot :meth:`ClosedLoopMaster.run` (extracts and cleans up the FMUs)."""
     with ClosedLoopMaster(plant_fmu, controller_fmu) as master:
         return master.run(**kwargs)
+
+
+def simulate_open_loop(
+    plant_fmu: str | Path,
+    inputs: Mapping[str, float],
+    *,
+    step: float | None = None,
+    stop: float | None = None,
+    start: float | None = None,
+    plant_params: Mapping[str, ParamValue] | None = None,
+    record: Sequence[str] | None = None,
+    plant_interface: PlantInterface | None = None,
+    solver: Solver = "cvode",
+    solver_step: float | None = None,
+    relative_tolerance: float = 1e-8,
+    event_tolerance: float = EVENT_TIME_TOLERANCE,
+) -> CoSimResult:
+    """One plant FMU alone, its ``inputs`` (name -> value) held constant, hosted as the closed
+    loop hosts its plant: Co-Simulation ``fmi2DoStep``, or Model Exchange integrated by the
+    master's CVode or event-aligned RK4 (:mod:`ndosmc_sim.model_exchange`), on the same
+    communication grid. The inputs are set in initialization mode. Any plant will do, whatever
+    its variable names (e.g. the third-party ``NedQuadX`` with ``pwm_1..4``).
+
+    ``record``: Real variables to record (default: every Real output). Row 0 is ``start``;
+    ``step``, ``stop``, ``start`` default to the FMU's ``DefaultExperiment``.
+    """
+    path = paths.require(Path(plant_fmu), "plant FMU")
+    info = fmu_info(path)
+    interface = _resolve_interface(info, plant_interface)
+    experiment = info.default_experiment
+
+    def default(value: float | None, key: str, fallback: float | None = None) -> float:
+        if value is not None:
+            return value
+        found = experiment[key] if experiment[key] is not None else fallback
+        if found is None:
+            raise ValueError(f"{path.name} declares no DefaultExperiment {key}: pass it")
+        return found
+
+    step = default(step, "stepSize")
+    stop = default(stop, "stopTime")
+    start = default(start, "startTime", 0.0)
+    times, steps = _time_grid(start, stop, step, accumulate=False)
+    names = list(record) if record is not None else info.names("output", "Real")
+    vr_t, dbl = ctypes.c_uint32, ctypes.c_double
+    out_vrs = (vr_t * len(names))(*(info.vr(n) for n in names))
+    out = (dbl * len(names))()
+    in_names = list(inputs)
+    in_vrs = (vr_t * len(in_names))(*(info.vr(n) for n in in_names))
+    held = (dbl * len(in_names))(*(float(inputs[n]) for n in in_names))
+    data = np.empty((len(times), len(names)))
+    side = _Side("plant", info, extract(str(path)))
+    stepper = None
+    try:
+        fmu = _open_side(side, start, stop, plant_params or {}, interface=interface)
+        fmu.fmi2SetReal(fmu.component, in_vrs, len(in_names), held)
+        fmu.exitInitializationMode()
+        do_step: Callable[..., int] = getattr(fmu, "fmi2DoStep", _no_do_step)
+        if interface == "ModelExchange":
+            stepper = ModelExchangeStepper(
+                fmu,  # type: ignore[arg-type]
+                int(info.md.numberOfContinuousStates),
+                int(info.md.numberOfEventIndicators or 0),
+                solver=solver,
+                step=solver_step,
+                relative_tolerance=relative_tolerance,
+                event_tolerance=event_tolerance,
+                inputs=held,
+                fmi_calls="fmpy",
+            )
+            stepper.initial_event_iteration(times[0])
+            do_step = stepper.do_step
+        fmu.fmi2GetReal(fmu.component, out_vrs, len(names), out)
+        data[0] = out
+        for k, (t, h) in enumerate(zip(times[:-1], steps, strict=True)):
+            _check(do_step(fmu.component, t, h, 1), "fmi2DoStep", "plant", t)
+            fmu.fmi2GetReal(fmu.component, out_vrs, len(names), out)
+            data[k + 1] = out
+        fmu.terminate()
+        meta: dict[str, Any] = {
+            "runner": "ndosmc master (open loop)",
+            "plant_fmu": str(path),
+            "plant_interface": interface,
+            "step": step,
+            "start": start,
+            "stop": stop,
+            "inputs": dict(inputs),
+            "plant_params": dict(plant_params or {}),
+        }
+        if stepper is not None:
+            meta.update(solver=solver, solver_stats=stepper.stats.as_dict())
+    finally:
+        if stepper is not None:
+            stepper.close()
+        if side.slave is not None:
+            side.slave.freeInstance()
+        shutil.rmtree(side.unzipdir, ignore_errors=True)
+    return CoSimResult(np.asarray(times, dtype=float), data, names, meta)
