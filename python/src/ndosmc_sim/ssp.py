@@ -13,6 +13,12 @@ pass ``extra_outputs=()`` to list only the connected variables.
 
 Both runners are Jacobi masters (see :mod:`ndosmc_sim.master`).
 
+Another plant: ``write_ssp(wiring=..., plant_resource=...)`` takes the connections as data
+(:func:`connections_from_mapping` turns ``{"element.input": "element.output"}`` into them) and
+the plant's file name under ``resources/``; :mod:`ndosmc_sim.ned_quad_x` wires the
+third-party test plant that way. The runners :func:`run_ssp_fmpy` and
+:func:`run_ssp_master` assume our own loop's names; :func:`run_ssp_libcosim` runs any wiring.
+
 Model Exchange: ``write_ssp(plant_implementation="ModelExchange")`` declares the plant
 component ``implementation="ModelExchange"`` (SSP 1.0's ``Component/@implementation``:
 ``any``, the default when the attribute is absent, ``CoSimulation`` or ``ModelExchange``);
@@ -30,7 +36,7 @@ from __future__ import annotations
 import shutil
 import tempfile
 import zipfile
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any, Literal
 from xml.sax.saxutils import quoteattr
@@ -64,10 +70,36 @@ DEFAULT_EXTRA_CONTROLLER_OUTPUTS: tuple[str, ...] = (
 )
 
 
-def connections() -> list[tuple[str, str, str, str]]:
+#: One SSD connection: ``(startElement, startConnector, endElement, endConnector)``.
+Connection = tuple[str, str, str, str]
+
+
+def connections() -> list[Connection]:
     """``(startElement, startConnector, endElement, endConnector)`` of the closed loop."""
     out = [(PLANT, n, CONTROLLER, n) for n in MEASUREMENT_NAMES]
     out += [(CONTROLLER, n, PLANT, n) for n in CONTROL_NAMES]
+    return out
+
+
+def connections_from_mapping(wiring: Mapping[str, str]) -> list[Connection]:
+    """SSD connections from a mapping ``{"element.input": "element.output"}``: each input
+    (the key, so it is connected once) with the output that feeds it, e.g.
+    ``{"plant.pwm_1": "controller.rotor_cmd1", "controller.phi": "plant.roll"}``. The
+    elements are :data:`PLANT` and :data:`CONTROLLER`."""
+    out: list[Connection] = []
+    for end, start in wiring.items():
+        parts = []
+        for ref in (start, end):
+            element, dot, connector = ref.partition(".")
+            if not dot or element not in (PLANT, CONTROLLER) or not connector:
+                raise ValueError(
+                    f"{ref!r}: a connector is written '{PLANT}.NAME' or '{CONTROLLER}.NAME'"
+                )
+            parts.append((element, connector))
+        (a, b), (c, d) = parts
+        if a == c:
+            raise ValueError(f"{start!r} -> {end!r} connects an element to itself")
+        out.append((a, b, c, d))
     return out
 
 
@@ -86,20 +118,25 @@ def build_ssd(
     extra_plant_outputs: Sequence[str] = DEFAULT_EXTRA_PLANT_OUTPUTS,
     extra_controller_outputs: Sequence[str] = DEFAULT_EXTRA_CONTROLLER_OUTPUTS,
     plant_implementation: Implementation | None = None,
+    wiring: Sequence[Connection] | None = None,
+    plant_resource: str = paths.PLANT_FMU_NAME,
 ) -> str:
     """The text of ``SystemStructure.ssd``; ``plant_implementation`` (``None``: no attribute)
-    becomes the plant component's ``implementation`` attribute."""
+    becomes the plant component's ``implementation`` attribute. ``wiring``: the connections
+    (default :func:`connections`, the closed loop of our two FMUs; see
+    :func:`connections_from_mapping`); ``plant_resource``: the plant's file name under
+    ``resources/``."""
     if plant_implementation is not None:
         _check_implementation(plant, plant_implementation)
     comps = {
-        PLANT: (plant, f"resources/{paths.PLANT_FMU_NAME}", list(extra_plant_outputs)),
+        PLANT: (plant, f"resources/{plant_resource}", list(extra_plant_outputs)),
         CONTROLLER: (
             controller,
             f"resources/{paths.CONTROLLER_FMU_NAME}",
             list(extra_controller_outputs),
         ),
     }
-    conns = connections()
+    conns = list(connections() if wiring is None else wiring)
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         f'<ssd:SystemStructureDescription xmlns:ssc="{SSC_NS}" xmlns:ssd="{SSD_NS}" '
@@ -161,11 +198,14 @@ def write_ssp(
     extra_plant_outputs: Sequence[str] = DEFAULT_EXTRA_PLANT_OUTPUTS,
     extra_controller_outputs: Sequence[str] = DEFAULT_EXTRA_CONTROLLER_OUTPUTS,
     plant_implementation: Implementation | None = None,
+    wiring: Sequence[Connection] | None = None,
+    plant_resource: str = paths.PLANT_FMU_NAME,
 ) -> Path:
     """Write the SSP zip (default ``dist/QuadrotorNDOSMC.ssp``) and return its path.
 
     ``plant_implementation``: the plant component's SSD ``implementation`` (``None``, the
-    default: no attribute, i.e. ``any``); see the module docstring for who honours it."""
+    default: no attribute, i.e. ``any``); see the module docstring for who honours it.
+    ``wiring`` and ``plant_resource``: as :func:`build_ssd` (another plant wired by name)."""
     plant_path = paths.require(Path(plant_fmu or paths.plant_fmu()), "plant FMU")
     ctrl_path = paths.require(Path(controller_fmu or paths.controller_fmu()), "controller FMU")
     ssd = build_ssd(
@@ -176,13 +216,15 @@ def write_ssp(
         extra_plant_outputs=extra_plant_outputs,
         extra_controller_outputs=extra_controller_outputs,
         plant_implementation=plant_implementation,
+        wiring=wiring,
+        plant_resource=plant_resource,
     )
     out = Path(path or paths.ssp_file())
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_suffix(out.suffix + ".tmp")
     with zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED) as zf:
         zf.writestr("SystemStructure.ssd", ssd)
-        zf.write(plant_path, f"resources/{paths.PLANT_FMU_NAME}")
+        zf.write(plant_path, f"resources/{plant_resource}")
         zf.write(ctrl_path, f"resources/{paths.CONTROLLER_FMU_NAME}")
     tmp.replace(out)
     return out
