@@ -37,6 +37,13 @@ def controller_fmu() -> Path:
 
 
 @pytest.fixture(scope="session")
+def ned_quad_x_fmu() -> Path:
+    """The third-party test plant ``target/test-fmus/NedQuadX.fmu`` (a test model, packaged
+    by ``scripts/setup.sh``; fails the test if it is not built)."""
+    return _require(paths.ned_quad_x_fmu(), "test plant FMU")
+
+
+@pytest.fixture(scope="session")
 def dist_paths(plant_fmu: Path, controller_fmu: Path) -> dict[str, Path]:
     """Both FMU paths by role."""
     return {"plant": plant_fmu, "controller": controller_fmu}
