@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{bf174f68-102b-426d-8d05-a2a1af6aaf4a}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{b8ac2395-abb0-79bc-1b4d-5e92662494d0}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NdoSmcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -214,16 +214,16 @@
       <Real unit="m/s2" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="U1" valueReference="30" description="Control input: U1..U3 roll, pitch and yaw (moments l*U), U4 total thrust (roll)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="U2" valueReference="31" description="Control input: U1..U3 roll, pitch and yaw (moments l*U), U4 total thrust (pitch)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="U3" valueReference="32" description="Control input: U1..U3 roll, pitch and yaw (moments l*U), U4 total thrust (yaw)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="U4" valueReference="33" description="Control input: U1..U3 roll, pitch and yaw (moments l*U), U4 total thrust (total thrust)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="d_hat1" valueReference="34" description="Observer estimate of the mismatched disturbance d (roll)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>

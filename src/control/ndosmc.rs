@@ -59,6 +59,10 @@ enum Target<'a> {
     Reference(&'a ReferenceSample),
 }
 
+/// The largest matched estimate and `d_hat'` (rad/s2; m/s2): a hundred g, so they bind only
+/// on implausible samples (noise bursts, a wrong wiring), and the law stays bounded.
+pub const RESIDUAL_LIMIT: f64 = 1e3;
+
 /// Relative tolerance when a requested time is matched with the controller's time.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
@@ -534,7 +538,7 @@ impl NdoSmc {
             let rate = (latest.estimate[i] - from.estimate[i]) / interval;
             let r = self.d_hat_rate_before[i];
             if rate.is_finite() {
-                r + blend * (rate - r)
+                (r + blend * (rate - r)).clamp(-RESIDUAL_LIMIT, RESIDUAL_LIMIT)
             } else {
                 r
             }
@@ -566,7 +570,7 @@ impl NdoSmc {
             let residual = (after[r] - before[r]) / interval - (drift[i] + input_gain[i] * u[i]);
             let m = self.matched_before[i];
             if residual.is_finite() {
-                m + blend * (residual - m)
+                (m + blend * (residual - m)).clamp(-RESIDUAL_LIMIT, RESIDUAL_LIMIT)
             } else {
                 m
             }

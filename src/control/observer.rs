@@ -20,6 +20,10 @@
 use crate::physics::quadrotor::as_array;
 use crate::physics::{N_CHANNELS, State, position_index, rate_index};
 
+/// The largest `|d_hat|` (rad/s; m/s): far above any physical kinematic disturbance, so it
+/// binds only on implausible samples.
+pub const ESTIMATE_LIMIT: f64 = 100.0;
+
 /// One consumed sample and the estimate after it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ObserverPoint {
@@ -105,7 +109,9 @@ impl DisturbanceObserver {
             let measured = (after[p] - before[p]) / interval - 0.5 * (before[r] + after[r]);
             // 1 - exp(-hT) without cancellation for small hT.
             let blend = -(-self.gain[i] * interval).exp_m1();
-            *d_hat += blend * (measured - *d_hat);
+            // No vehicle has a kinematic disturbance of this size: the estimate stays
+            // within it whatever the samples say (a noise burst, a wrong wiring).
+            *d_hat = (*d_hat + blend * (measured - *d_hat)).clamp(-ESTIMATE_LIMIT, ESTIMATE_LIMIT);
         }
         ObserverPoint {
             time,

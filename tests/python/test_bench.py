@@ -277,7 +277,8 @@ def test_numpy_port_covers_exactly_the_fmus_parameters(
     covered = {*pymodel.CONTROLLER_PARAMETERS, *pymodel.CONTROLLER_ACTUATOR_PARAMETERS}
     assert covered == set(controller_info.names("parameter"))
     for name, items in pymodel.ENUMERATION_ITEMS.items():
-        assert tuple(metadata.enumeration_of(controller_info, name)) == items, name
+        refused = pymodel.REFUSED_ITEMS.get(name, ())
+        assert tuple(metadata.enumeration_of(controller_info, name)) == items + refused, name
 
 
 def test_ecos_native_master(plant_fmu: Path, controller_fmu: Path) -> None:

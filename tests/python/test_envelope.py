@@ -12,7 +12,7 @@ from ndosmc_sim.envelope import EnvelopeConfig, _points, run_envelope, worst_cas
 def test_the_grid_is_the_product_of_its_axes() -> None:
     config = EnvelopeConfig(steps=(1e-3, 5e-3), latencies=(0, 2), mass_factors=(1.0,))
     points = _points(config)
-    assert len(points) == 2 * 2 * 2 * 2 * 2 * 1 * 3  # modes scenarios orders steps latency m I
+    assert len(points) == 3 * 2 * 2 * 2 * 2 * 1 * 3  # modes scenarios orders steps latency m I
     assert {p["step"] for p in points} == {1e-3, 5e-3}
 
 

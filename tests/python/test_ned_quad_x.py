@@ -23,14 +23,18 @@ from fmpy.validation import validate_fmu
 
 from ndosmc_sim import paths
 from ndosmc_sim.fmu import apply_values, fmu_info
-from ndosmc_sim.master import simulate_open_loop
+from ndosmc_sim.master import ClosedLoopMaster, CoSimResult, simulate_open_loop
 from ndosmc_sim.ned_quad_x import (
     CONTROLLER_PARAMETERS,
     EULER_WIRING,
     MEASUREMENT_STAGE_WIRING,
     OUTPUTS,
     PWM_INPUTS,
+    PWM_MAX,
+    PWM_MIN,
+    STAGE_CONTROLLER_PARAMETERS,
     hover_pwm,
+    master_wiring,
     write_ned_quad_x_ssp,
 )
 from ndosmc_sim.ssp import read_components, run_ssp_libcosim
@@ -224,12 +228,6 @@ def test_an_ssp_wires_our_controller_to_it_by_name(
     assert np.array_equal(run["pwm_1"], run["rotor_cmd1"])
 
 
-@pytest.mark.xfail(
-    raises=ValueError,
-    strict=False,
-    reason="expected to need the controller's measurement stage (quaternion and body-rate "
-    "inputs quat1..4, body_rate1..3), which is being added",
-)
 def test_the_measurement_stage_wiring_fits_the_controller(
     ned_quad_x_fmu: Path, controller_fmu: Path, tmp_path: Path
 ) -> None:
@@ -239,6 +237,87 @@ def test_the_measurement_stage_wiring_fits_the_controller(
         plant_fmu=ned_quad_x_fmu,
         controller_fmu=controller_fmu,
     )
+
+
+#: A take-off to 2 m (NED: pos_d = -2) with roll 0.1, pitch -0.05 and yaw 0.3 rad set-points.
+FLIGHT = {
+    "use_external_reference": True,
+    "z_ref_ext": -2.0,
+    "phi_ref_ext": 0.1,
+    "theta_ref_ext": -0.05,
+    "psi_ref_ext": 0.3,
+}
+
+
+def _fly(ned_quad_x_fmu: Path, controller_fmu: Path, interface: str, mode: str) -> CoSimResult:
+    measurement, control = master_wiring(MEASUREMENT_STAGE_WIRING)
+    with ClosedLoopMaster(
+        ned_quad_x_fmu,
+        controller_fmu,
+        measurement_wiring=measurement,
+        control_wiring=control,
+    ) as m:
+        return m.run(
+            step=5e-3,  # the plant's sample period
+            stop=6.0,
+            controller_params={**STAGE_CONTROLLER_PARAMETERS, **FLIGHT, "mode": mode},
+            plant_interface=interface,  # type: ignore[arg-type]
+            record=["pos_d", "roll", "pitch", "yaw", *PWM_INPUTS],
+            progress=False,
+        )
+
+
+@pytest.mark.parametrize("interface", ["ModelExchange", "CoSimulation"])
+def test_our_controller_flies_it_with_parameters_and_names_only(
+    ned_quad_x_fmu: Path, controller_fmu: Path, interface: str
+) -> None:
+    # NED, PWM linear in speed, X with PX4's rotor order, 2.7 kg, 5 ms sample and hold, the
+    # quaternion and the gyro on the measurement stage: no adapter code, the wiring is data.
+    run = _fly(ned_quad_x_fmu, controller_fmu, interface, "ndosmc")
+    pos_d = run["pos_d"]
+    assert max(0.0, -pos_d.min() - 2.0) < 0.05  # no overshoot above 5 cm
+    within = np.flatnonzero(np.abs(pos_d + 2.0) > 0.01)
+    assert run.time[within[-1] + 1] <= 3.0  # within 1 cm of the set-point in 3 s
+    assert abs(pos_d[-1] + 2.0) < 1e-4
+    for name, target in (("roll", 0.1), ("pitch", -0.05), ("yaw", 0.3)):
+        assert abs(run[name][-1] - target) < 1e-4, name
+    pwm = np.column_stack([run[n] for n in PWM_INPUTS])
+    assert np.all((pwm >= PWM_MIN) & (pwm <= PWM_MAX))
+
+
+def test_model_exchange_and_co_simulation_flights_agree(
+    ned_quad_x_fmu: Path, controller_fmu: Path
+) -> None:
+    me = _fly(ned_quad_x_fmu, controller_fmu, "ModelExchange", "ndosmc")
+    cs = _fly(ned_quad_x_fmu, controller_fmu, "CoSimulation", "ndosmc")
+    for name in ("pos_d", "roll", "pitch", "yaw"):
+        assert np.max(np.abs(me[name] - cs[name])) < 1e-4, name
+
+
+def test_the_pid_baseline_flies_it_too(ned_quad_x_fmu: Path, controller_fmu: Path) -> None:
+    run = _fly(ned_quad_x_fmu, controller_fmu, "ModelExchange", "pid")
+    assert abs(run["pos_d"][-1] + 2.0) < 0.02
+    assert abs(run["yaw"][-1] - 0.3) < 0.01
+
+
+def test_libcosim_cannot_set_the_controllers_enumerations(
+    ned_quad_x_fmu: Path, controller_fmu: Path, tmp_path: Path
+) -> None:
+    # libcosim 0.0.6 does not list FMI Enumeration variables, so the conventions (frame,
+    # actuation, layout, attitude_input, ...) cannot be set there: the runner says so.
+    ssp = write_ned_quad_x_ssp(
+        tmp_path / "stage.ssp",
+        wiring=MEASUREMENT_STAGE_WIRING,
+        plant_fmu=ned_quad_x_fmu,
+        controller_fmu=controller_fmu,
+    )
+    with pytest.raises(ValueError, match="does not support FMI Enumeration"):
+        run_ssp_libcosim(
+            ssp,
+            step=5e-3,
+            stop=0.01,
+            initial_values={"controller": STAGE_CONTROLLER_PARAMETERS},
+        )
 
 
 def test_a_wiring_that_does_not_fit_is_refused_by_name(

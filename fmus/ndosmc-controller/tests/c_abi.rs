@@ -281,3 +281,114 @@ fn with_predicted_timing_an_input_set_after_the_step_changes_no_output() {
     assert_eq!(fmu.do_step(1e-3, 1e-3), OK);
     assert_ne!(fmu.get_real(&CONTROL), before);
 }
+
+/// How a master feeds the controller in [`bounded_run`].
+#[derive(Clone, Copy, Debug)]
+enum Feed {
+    /// Set the measurement, read, step.
+    GaussSeidel,
+    /// Read, set the measurement, step.
+    Jacobi,
+    /// The same measurement set again and again (an open-loop input table).
+    Stale,
+}
+
+/// Open-loop noise on every measured input (it does not respond to the outputs) in the
+/// given call order, `timing` and `actuation`; every output read is checked against its
+/// limits. Returns the largest |U| seen.
+fn bounded_run(feed: Feed, timing: i32, actuation: i32) -> f64 {
+    use ndosmc::fmi::model::{Value, read, with_start_values};
+    let start = with_start_values::<ControllerFmu>();
+    let real = |name: &str| match read(&start, ControllerFmu::INFO.by_name(name).unwrap()) {
+        Value::Real(x) => x,
+        other => panic!("{name}: {other:?}"),
+    };
+    let f_max = real("thrust_factor") * real("rotor_speed_max").powi(2);
+    let fmu = library().instantiate("bounded");
+    assert_eq!(
+        fmu.set_integer(&[vr::output_timing, vr::actuation], &[timing, actuation]),
+        OK
+    );
+    fmu.initialize();
+    let outputs: Vec<u32> = CONTROL
+        .iter()
+        .copied()
+        .chain((0..4).map(|i| vr::rotor_cmd + i))
+        .collect();
+    let mut seed = 0x2545_f491_4f6c_dd1du64;
+    let mut noise = |scale: f64| {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        scale * ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
+    };
+    let held = [0.1, -0.5, 0.05, 0.2, -0.1, 1.0, 1.5, -0.3];
+    let mut largest: f64 = 0.0;
+    for k in 0..3000 {
+        let t = k as f64 * 1e-3;
+        let x = match feed {
+            Feed::Stale => held,
+            _ => [
+                noise(0.6),
+                noise(6.0),
+                noise(0.6),
+                noise(6.0),
+                noise(2.0),
+                noise(6.0),
+                2.0 + noise(4.0),
+                noise(4.0),
+            ],
+        };
+        let check = |values: &[f64]| {
+            assert!(
+                values.iter().all(|v| v.is_finite()),
+                "{feed:?} t = {t}: {values:?}"
+            );
+            for &u in &values[..4] {
+                assert!(u.abs() <= 1e6, "{feed:?} t = {t}: U = {u}");
+            }
+            if actuation == 1 {
+                for &f in &values[4..] {
+                    assert!(
+                        (-1e-12..=f_max * (1.0 + 1e-12)).contains(&f),
+                        "{feed:?} t = {t}: {f}"
+                    );
+                }
+            }
+            values[..4].iter().fold(0.0_f64, |m, u| m.max(u.abs()))
+        };
+        if matches!(feed, Feed::Jacobi) {
+            largest = largest.max(check(&fmu.get_real(&outputs)));
+        }
+        measure(&fmu, x);
+        if !matches!(feed, Feed::Jacobi) {
+            largest = largest.max(check(&fmu.get_real(&outputs)));
+        }
+        assert_eq!(
+            fmu.do_step(t, 1e-3),
+            OK,
+            "{:?}",
+            harness::messages(&fmu.name)
+        );
+    }
+    largest
+}
+
+#[test]
+fn any_bounded_measurement_sequence_gives_outputs_within_the_limits() {
+    // Issue 9: in Jacobi, stale and Gauss-Seidel call orders, open-loop noise gives outputs
+    // within the limits (the first version returned U of 1e160 with fmi2OK here). With the
+    // actuator stage the rotor commands stay within the rotors' range, without it U stays
+    // within the plant's input range, and in both the command stays far below that.
+    for feed in [Feed::GaussSeidel, Feed::Jacobi, Feed::Stale] {
+        for timing in [0, 1] {
+            for actuation in [0, 1] {
+                let largest = bounded_run(feed, timing, actuation);
+                assert!(
+                    largest < 1e4,
+                    "{feed:?} timing {timing} actuation {actuation}: {largest}"
+                );
+            }
+        }
+    }
+}

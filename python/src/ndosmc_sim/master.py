@@ -424,12 +424,21 @@ class ClosedLoopMaster:
     """Extracts the two FMUs once; each :meth:`run` instantiates fresh FMU instances.
 
     Use as a context manager (or call :meth:`close`) to delete the extracted directories.
+
+    By default the plant's outputs ``phi .. dz`` feed the controller's inputs of the same
+    names and the controller's ``U1..U4`` (or :meth:`run`'s ``control_outputs``) the plant's
+    inputs of the same names. A plant with other names is wired by data, no adapter code:
+    ``measurement_wiring`` ``{controller_input: plant_output}`` and ``control_wiring``
+    ``{plant_input: controller_output}``.
     """
 
     def __init__(
         self,
         plant_fmu: str | Path | None = None,
         controller_fmu: str | Path | None = None,
+        *,
+        measurement_wiring: Mapping[str, str] | None = None,
+        control_wiring: Mapping[str, str] | None = None,
     ) -> None:
         self.plant_path = paths.require(Path(plant_fmu or paths.plant_fmu()), "plant FMU")
         self.controller_path = paths.require(
@@ -437,6 +446,10 @@ class ClosedLoopMaster:
         )
         self.plant_info = fmu_info(self.plant_path)
         self.controller_info = fmu_info(self.controller_path)
+        wiring = dict(measurement_wiring or {n: n for n in MEASUREMENT_NAMES})
+        self._measured_inputs = list(wiring)
+        self._measured_outputs = list(wiring.values())
+        self._control_wiring = dict(control_wiring) if control_wiring else None
         self._check_interface()
         self._plant_dir = extract(str(self.plant_path))
         self._controller_dir = extract(str(self.controller_path))
@@ -456,16 +469,23 @@ class ClosedLoopMaster:
     # -- interface ------------------------------------------------------------------------
     def _check_interface(self) -> None:
         problems = []
-        for name in MEASUREMENT_NAMES:
-            for info, causality in ((self.plant_info, "output"), (self.controller_info, "input")):
-                var = info.variables.get(name)
-                if var is None or var.causality != causality or var.type != "Real":
-                    problems.append(f"{info.path.name}: {name} must be a Real {causality}")
-        for name in CONTROL_NAMES:
-            for info, causality in ((self.controller_info, "output"), (self.plant_info, "input")):
-                var = info.variables.get(name)
-                if var is None or var.causality != causality or var.type != "Real":
-                    problems.append(f"{info.path.name}: {name} must be a Real {causality}")
+
+        def need(info: FmuInfo, name: str, causality: str) -> None:
+            var = info.variables.get(name)
+            if var is None or var.causality != causality or var.type != "Real":
+                problems.append(f"{info.path.name}: {name} must be a Real {causality}")
+
+        for c_in, p_out in zip(self._measured_inputs, self._measured_outputs, strict=True):
+            need(self.plant_info, p_out, "output")
+            need(self.controller_info, c_in, "input")
+        pairs = (
+            self._control_wiring.items()
+            if self._control_wiring
+            else ((n, n) for n in CONTROL_NAMES)
+        )
+        for p_in, c_out in pairs:
+            need(self.controller_info, c_out, "output")
+            need(self.plant_info, p_in, "input")
         if problems:
             raise ValueError("FMU interface mismatch:\n  " + "\n  ".join(problems))
 
@@ -497,7 +517,7 @@ class ClosedLoopMaster:
         the plant, then of the controller; ``plant.NAME`` / ``controller.NAME`` force the side.
         """
         wanted = list(self.default_record() if record is None else record)
-        p_names = list(MEASUREMENT_NAMES)
+        p_names = list(self._measured_outputs)
         c_names = [*forward, *(n for n in CONTROL_NAMES if n not in forward)]
         p_vars, c_vars = self.plant_info.variables, self.controller_info.variables
         for raw in wanted:
@@ -676,12 +696,18 @@ class ClosedLoopMaster:
         times, steps = _time_grid(start, stop, step, accumulate=fmpy_ssp_compat)
         n_steps = len(times) - 1
 
-        forward = list(control_outputs) if control_outputs else list(CONTROL_NAMES)
+        if self._control_wiring:
+            forward = list(self._control_wiring.values())
+        else:
+            forward = list(control_outputs) if control_outputs else list(CONTROL_NAMES)
         p_names, p_vrs, c_names, c_vrs = self._resolve_record(record, forward)
         n_p, n_c = len(p_names), len(c_names)
-        n_meas, n_u = len(MEASUREMENT_NAMES), len(forward)
-        c_in_vrs = [self.controller_info.vr(n) for n in MEASUREMENT_NAMES]
-        plant_input_names = list(control_transform[0]) if control_transform else forward
+        n_meas, n_u = len(self._measured_outputs), len(forward)
+        c_in_vrs = [self.controller_info.vr(n) for n in self._measured_inputs]
+        if self._control_wiring:
+            plant_input_names = list(self._control_wiring)
+        else:
+            plant_input_names = list(control_transform[0]) if control_transform else forward
         p_in_vrs = [self.plant_info.vr(n) for n in plant_input_names]
 
         vr_t = ctypes.c_uint32

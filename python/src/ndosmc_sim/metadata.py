@@ -37,6 +37,7 @@ MODE_LABELS_BY_NAME: dict[str, str] = {
     "traditional_smc": "traditional SMC",
     "gain_scheduled_smc": "gain-scheduled SMC (no observer)",
     "ndosmc": "NDOSMC",
+    "pid": "PID baseline (PX4-style cascade)",
 }
 
 

@@ -140,14 +140,38 @@ EULER_WIRING: dict[str, str] = {
     f"{CONTROLLER}.dz": f"{PLANT}.vel_d",
 }
 
-#: Expected to need the controller's measurement stage (see the module docstring).
+#: The plant's own sensors on the controller's measurement stage: quaternion and gyro (with
+#: ``attitude_input = quaternion``, ``rate_input = body_rates``), down position and velocity
+#: (``frame = ned``).
 MEASUREMENT_STAGE_WIRING: dict[str, str] = {
     **COMMAND_WIRING,
-    **{f"{CONTROLLER}.quat{i}": f"{PLANT}.q_{c}" for i, c in enumerate("wxyz", start=1)},
-    **{f"{CONTROLLER}.body_rate{i}": f"{PLANT}.gyro_{c}" for i, c in enumerate("xyz", start=1)},
+    **{f"{CONTROLLER}.quat_{c}": f"{PLANT}.q_{c}" for c in "wxyz"},
+    **{f"{CONTROLLER}.body_rate_{c}": f"{PLANT}.gyro_{c}" for c in "xyz"},
     f"{CONTROLLER}.z": f"{PLANT}.pos_d",
     f"{CONTROLLER}.dz": f"{PLANT}.vel_d",
 }
+
+#: :data:`CONTROLLER_PARAMETERS` for :data:`MEASUREMENT_STAGE_WIRING`, with the motors' time
+#: constant from the plant's data sheet.
+STAGE_CONTROLLER_PARAMETERS: dict[str, ParamValue] = {
+    **CONTROLLER_PARAMETERS,
+    "attitude_input": "quaternion",
+    "rate_input": "body_rates",
+    "motor_tau_up": PLANT_DEFAULTS["motor_tau"],
+    "motor_tau_down": PLANT_DEFAULTS["motor_tau"],
+}
+
+
+def master_wiring(wiring: Mapping[str, str]) -> tuple[dict[str, str], dict[str, str]]:
+    """An SSP-style ``wiring`` as :class:`ndosmc_sim.master.ClosedLoopMaster`'s
+    ``measurement_wiring`` ``{controller_input: plant_output}`` and ``control_wiring``
+    ``{plant_input: controller_output}``."""
+    measurement, control = {}, {}
+    for end, start in wiring.items():
+        end_element, _, end_name = end.partition(".")
+        start_name = start.partition(".")[2]
+        (measurement if end_element == CONTROLLER else control)[end_name] = start_name
+    return measurement, control
 
 
 def wiring_problems(wiring: Mapping[str, str], plant: FmuInfo, controller: FmuInfo) -> list[str]:

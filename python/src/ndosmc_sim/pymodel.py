@@ -71,6 +71,7 @@ __all__ = [
     "ENUMERATION_ITEMS",
     "PLANT_PARAMETERS",
     "PLANT_REAL_VEHICLE_PARAMETERS",
+    "REFUSED_ITEMS",
     "ControlOutput",
     "NdoSmcModel",
     "PlantModel",
@@ -147,6 +148,9 @@ ENUMERATION_ITEMS: dict[str, tuple[str, ...]] = {
     "switching": ("sign", "boundary_layer"),
     "output_timing": ("predicted", "feedthrough"),
 }
+#: Enumeration items of the FMU the port does not implement (refused with
+#: ``NotImplementedError``): the PID baseline is plain Rust (``control::cascade``) only.
+REFUSED_ITEMS: dict[str, tuple[str, ...]] = {"mode": ("pid",)}
 
 #: How many applied commands the controller remembers for its prediction (APPLIED_HISTORY).
 APPLIED_HISTORY = 64

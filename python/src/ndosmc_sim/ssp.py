@@ -44,7 +44,14 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from ndosmc_sim import paths
-from ndosmc_sim.fmu import CONTROL_NAMES, MEASUREMENT_NAMES, FmuInfo, fmu_info
+from ndosmc_sim.fmu import (
+    CONTROL_NAMES,
+    MEASUREMENT_NAMES,
+    FmuInfo,
+    ParamValue,
+    coerce,
+    fmu_info,
+)
 from ndosmc_sim.master import ClosedLoopMaster, CoSimResult
 
 SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
@@ -304,8 +311,13 @@ def run_ssp_libcosim(
     stop: float | None = None,
     record: Sequence[str] | None = None,
     log_level: str = "warning",
+    initial_values: Mapping[str, Mapping[str, ParamValue]] | None = None,
 ) -> CoSimResult:
     """Simulate the SSP with libcosim (libcosimpy ``CosimExecution.from_ssp_file``).
+
+    ``initial_values``: per component name, parameter and input values libcosim sets before
+    initialization (``{"controller": {"c1": 20.0, ...}}``); libcosim 0.0.6 does not support
+    FMI Enumeration variables, so those raise ``ValueError``.
 
     libcosim's fixed-step algorithm is Jacobi; time is integer nanoseconds, so the
     communication points are exact multiples of ``step``. Recorded (last-value observer,
@@ -331,10 +343,31 @@ def run_ssp_libcosim(
         with zipfile.ZipFile(path) as zf:
             zf.extractall(tmp)
         execution = CosimExecution.from_ssp_file(str(tmp / "SystemStructure.ssd"), step_ns)
+        index = {info.name.decode(): info.index for info in execution.slave_infos()}
+        components = read_components(path)
+        for comp, values in (initial_values or {}).items():
+            info = fmu_info(tmp / str(components[comp]["source"]))
+            for name, value in values.items():
+                var = info.variable(name)
+                if var.type == "Enumeration":
+                    # libcosim 0.0.6 does not list FMI Enumeration variables at all (its
+                    # slave_variables omits them), so it cannot set them.
+                    raise ValueError(
+                        f"libcosim cannot set {comp}.{name}: it does not support FMI "
+                        "Enumeration variables"
+                    )
+                v = coerce(var, value)
+                setter = {
+                    "Real": execution.real_initial_value,
+                    "Integer": execution.integer_initial_value,
+                    "Boolean": execution.boolean_initial_value,
+                    "String": execution.string_initial_value,
+                }[var.type]
+                if not setter(index[comp], int(var.valueReference), v):
+                    raise RuntimeError(f"libcosim: cannot set {comp}.{name} = {value!r}")
         observer = CosimObserver.create_last_value()
         if not execution.add_observer(observer):
             raise RuntimeError("libcosim: could not add the observer")
-        index = {info.name.decode(): info.index for info in execution.slave_infos()}
         plan: list[tuple[int, list[int], list[str]]] = []
         seen: set[str] = set()
         for comp in (PLANT, CONTROLLER):

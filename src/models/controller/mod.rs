@@ -3,6 +3,8 @@
 
 pub mod variables;
 
+use variables::FORCE_LIMIT;
+
 use crate::control::measurement::{MeasurementKinds, SensorInputs, eq6_state};
 use crate::control::{ControlOutput, ControllerConfig, NdoSmc, ReferenceSample, paper_reference};
 use crate::fmi::model::{
@@ -190,11 +192,16 @@ impl ControllerFmu {
     fn actuate(&self, mut output: ControlOutput) -> (ControlOutput, Actuated) {
         let l = self.config.airframe.l;
         let actuated = match &self.mixer {
-            None => Actuated {
-                rotor_cmd: [0.0; 4],
-                thrust: output.u[3],
-                moment: [l * output.u[0], l * output.u[1], l * output.u[2]],
-            },
+            None => {
+                // Within the plant's input range: an output outside it would be refused
+                // there (or be a claim the FMU cannot stand behind).
+                output.u = output.u.map(|u| u.clamp(-FORCE_LIMIT, FORCE_LIMIT));
+                Actuated {
+                    rotor_cmd: [0.0; 4],
+                    thrust: output.u[3],
+                    moment: [l * output.u[0], l * output.u[1], l * output.u[2]],
+                }
+            }
             Some(mixer) => {
                 let c = &self.rotors.command;
                 let b = self.rotors.coefficients.thrust;

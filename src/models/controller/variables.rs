@@ -19,6 +19,8 @@ const HALF_TURN: f64 = std::f64::consts::PI;
 const YAW_LIMIT: f64 = 1e3;
 const RATE_LIMIT: f64 = 1e3;
 const QUATERNION_LIMIT: f64 = 2.0;
+/// The largest generalised input (N) the law outputs: the plant's input range.
+pub const FORCE_LIMIT: f64 = 1e6;
 const POSITION_LIMIT: f64 = 1e4;
 const REFERENCE_RATE_LIMIT: f64 = 1e4;
 
@@ -119,8 +121,8 @@ crate::fmu_variables! {
         z_ref_ext_dd: input Real unit("m/s2") start(0.0)
             range(-REFERENCE_RATE_LIMIT, REFERENCE_RATE_LIMIT) => { external_reference.accel[3] };
         /// Control input: U1..U3 roll, pitch and yaw (moments l*U), U4 total thrust
-        U[4]: output Real unit("N") each(&["roll", "pitch", "yaw", "total thrust"])
-            deps(all_inputs) => { output.u };
+        U[4]: output Real unit("N") range(-FORCE_LIMIT, FORCE_LIMIT)
+            each(&["roll", "pitch", "yaw", "total thrust"]) deps(all_inputs) => { output.u };
         /// Observer estimate of the mismatched disturbance d
         d_hat[4]: output Real units("rad/s", "rad/s", "rad/s", "m/s") each(CHANNELS)
             deps(phi, dphi, theta, dtheta, psi, dpsi, z, dz) => { output.d_hat };
