@@ -783,10 +783,11 @@ impl NdoSmc {
     }
 
     /// The vehicle's mass as the altitude channel's matched estimate tells it: at hover
-    /// the residual is `g (1 - m/m_n)`; at least half the nominal mass.
+    /// the residual is `g (1 - m/m_n)`; at least half the nominal mass. (The estimate runs
+    /// in every mode; only NDOSMC's law cancels it, but every mode's shaper uses the mass.)
     pub fn mass_estimate(&self) -> f64 {
         let a = &self.config.airframe;
-        a.m * (1.0 - self.matched_estimate()[3] / a.g).max(0.5)
+        a.m * (1.0 - self.matched[3] / a.g).max(0.5)
     }
 
     /// The reference with roll and pitch scaled down together until

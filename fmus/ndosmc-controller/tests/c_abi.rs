@@ -39,14 +39,24 @@ fn measure(fmu: &Instance<'_>, x: [f64; 8]) {
 
 #[test]
 fn at_rest_on_the_reference_the_control_is_finite_and_thrust_near_hover() {
+    // The paper's law (no shaper): z starts 2 m below the reference, the thrust is above
+    // hover and the reference in use is the paper's.
     let fmu = library().instantiate("rest");
+    assert_eq!(fmu.set_boolean(&[vr::reference_shaper], &[false]), OK);
     fmu.initialize();
     let u = fmu.get_real(&CONTROL);
     assert!(u.iter().all(|x| x.is_finite()), "{u:?}");
-    // z starts 2 m below the reference: the thrust is above hover.
     assert!(u[3] > 0.18 * 9.81, "{u:?}");
-    let reference = fmu.get_real(&[vr::phi_ref, vr::theta_ref, vr::psi_ref, vr::z_ref]);
-    assert_eq!(reference, paper_reference(0.0).value.to_vec());
+    let refs = [vr::phi_ref, vr::theta_ref, vr::psi_ref, vr::z_ref];
+    assert_eq!(fmu.get_real(&refs), paper_reference(0.0).value.to_vec());
+    // With the shaper (the default) the reference in use starts at the vehicle's state and
+    // the climb at the shaper's acceleration limit (5 m/s2): U4 = m (g + 5), not the
+    // paper's law's 2 m step.
+    let fmu = library().instantiate("shaped");
+    fmu.initialize();
+    assert_eq!(fmu.get_real(&refs), vec![0.0; 4]);
+    let u = fmu.get_real(&CONTROL);
+    assert!((u[3] - 0.18 * (9.81 + 5.0)).abs() < 1e-12, "{u:?}");
 }
 
 #[test]
@@ -65,8 +75,8 @@ fn invalid_gains_and_modes_are_refused() {
     assert_eq!(fmu.set_real(&[vr::c], &[0.0]), ERROR);
     assert!(fmu.logged(&["c1", "below the minimum"]));
     assert_eq!(fmu.reset(), OK);
-    assert_eq!(fmu.set_integer(&[vr::mode], &[3]), ERROR);
-    assert!(fmu.logged(&["mode = 3", "not an item of the enumeration Mode"]));
+    assert_eq!(fmu.set_integer(&[vr::mode], &[4]), ERROR);
+    assert!(fmu.logged(&["mode = 4", "not an item of the enumeration Mode"]));
     assert_eq!(fmu.reset(), OK);
     assert_eq!(fmu.set_real(&[vr::h], &[f64::NAN]), ERROR);
     assert_eq!(fmu.reset(), OK);
