@@ -192,6 +192,14 @@ def run_real_vehicle(
         "ideal plant, default tuning": ({}, {}, None),
         "real vehicle, default tuning": (real, {}, mixer),
         "real vehicle, paper's gains": (real, dict(preset("paper")), mixer),
+        "real vehicle, default tuning, the controller's own stages": (
+            real,
+            {
+                "actuation": metadata.enumeration_of(info, "actuation")["thrust"],
+                "frame": metadata.enumeration_of(info, "frame")["ned"],
+            },
+            "controller",
+        ),
         "real vehicle, paper's gains, the controller's own stages": (
             real,
             {
