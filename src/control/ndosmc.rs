@@ -58,6 +58,11 @@ enum Target<'a> {
     Reference(&'a ReferenceSample),
 }
 
+/// The smallest collective thrust, relative to the nominal hover thrust, by which the
+/// attitude channels' matched estimate is scaled (see [`NdoSmc::matched_at`]): below it the
+/// estimate is held as an additive disturbance rather than divided by a vanishing thrust.
+pub const MATCHED_THRUST_SCALE_MIN: f64 = 0.1;
+
 /// Relative tolerance when a requested time is matched with the controller's time.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
@@ -118,7 +123,8 @@ pub struct ControllerConfig {
     pub actuator_lag: f64,
     /// Gain of the matched-disturbance observer (1/s) in [`Mode::Ndosmc`]: the rate
     /// acceleration the nominal model misses with the applied command (mass and inertia
-    /// mismatch, a weak rotor), low-pass filtered and cancelled in the law. Limited to half
+    /// mismatch, a weak rotor), low-pass filtered and cancelled in the law; in roll, pitch
+    /// and yaw per unit of the collective thrust ([`NdoSmc::matched_at`]). Limited to half
     /// the loop's bandwidth; 0 disables it (the paper's law).
     pub matched_gain: f64,
     /// Shape the reference ([`super::shaper`]) from the vehicle's initial state, so that
@@ -377,7 +383,9 @@ pub struct NdoSmc {
     bandwidth: f64,
     applied: AppliedHistory,
     /// The matched-disturbance estimate after the latest sample, and after the one before
-    /// (the observer's anchor), per channel (rad/s2; m/s2).
+    /// (the observer's anchor), per channel (rad/s2; m/s2); for roll, pitch and yaw per unit
+    /// of the collective thrust relative to the nominal hover thrust (see
+    /// [`Self::matched_at`]).
     matched: [f64; 4],
     matched_before: [f64; 4],
     /// The shaped reference's state (used when `reference_shaper`).
@@ -549,9 +557,11 @@ impl NdoSmc {
         let (drift, input_gain) = (airframe.drift(&mid), airframe.input_gain(&mid));
         let (before, after) = (as_array(&from.sample), as_array(sample));
         let blend = -(-gain * interval).exp_m1();
+        let scale = self.matched_scales(u[3]);
         std::array::from_fn(|i| {
             let r = rate_index(i);
-            let residual = (after[r] - before[r]) / interval - (drift[i] + input_gain[i] * u[i]);
+            let residual =
+                ((after[r] - before[r]) / interval - (drift[i] + input_gain[i] * u[i])) / scale[i];
             let m = self.matched_before[i];
             if residual.is_finite() {
                 m + blend * (residual - m)
@@ -561,12 +571,44 @@ impl NdoSmc {
         })
     }
 
-    /// The matched-disturbance estimate in use (0 outside [`Mode::Ndosmc`]).
-    pub fn matched_estimate(&self) -> [f64; 4] {
+    /// The factors by which the stored matched estimate is scaled at the collective thrust
+    /// `thrust` (N): for roll, pitch and yaw `thrust` relative to the nominal hover thrust
+    /// (at least [`MATCHED_THRUST_SCALE_MIN`]), for the altitude 1.
+    fn matched_scales(&self, thrust: f64) -> [f64; 4] {
+        let relative = thrust / self.config.airframe.hover_thrust();
+        let attitude = if relative.is_finite() {
+            relative.max(MATCHED_THRUST_SCALE_MIN)
+        } else {
+            1.0
+        };
+        [attitude, attitude, attitude, 1.0]
+    }
+
+    /// The matched-disturbance estimate at the collective thrust `thrust` (N) (0 outside
+    /// [`Mode::Ndosmc`]).
+    ///
+    /// What the attitude channels' residual mostly is on a rotorcraft scales with the
+    /// collective thrust: a weak or faulty rotor loses a fraction of its thrust (and drag),
+    /// a centre-of-mass offset or a rotor's thrust-coefficient error gives a moment that is
+    /// a fraction of the thrust. The observer holds it per unit of thrust, so that the
+    /// cancellation follows the thrust at once: as an additive estimate it would lag every
+    /// change of the thrust (e.g. the weight of a vehicle whose mass varies, or a climb)
+    /// by the filter's `1/g` and leave an attitude error that no linear gain within the
+    /// loop's bandwidth removes. At the hover thrust both readings are the same.
+    pub fn matched_at(&self, thrust: f64) -> [f64; 4] {
         match self.config.mode {
-            Mode::Ndosmc => self.matched,
+            Mode::Ndosmc => {
+                let scale = self.matched_scales(thrust);
+                std::array::from_fn(|i| self.matched[i] * scale[i])
+            }
             Mode::TraditionalSmc | Mode::GainScheduledSmc => [0.0; 4],
         }
+    }
+
+    /// The matched-disturbance estimate at the collective thrust applied over the last step
+    /// ([`Self::matched_at`]).
+    pub fn matched_estimate(&self) -> [f64; 4] {
+        self.matched_at(self.held_u[3])
     }
 
     /// The filtered `d_hat'` in use (0 outside [`Mode::Ndosmc`]).
@@ -824,7 +866,6 @@ impl NdoSmc {
             return (latest.sample, age);
         }
         let airframe = &self.config.airframe;
-        let matched = self.matched_estimate();
         let mut x = *as_array(&latest.sample);
         let mut from = taken;
         for interval in &intervals[first..] {
@@ -837,6 +878,7 @@ impl NdoSmc {
             // which is what each channel is over one interval.
             let state = from_array(x);
             let (drift, gain) = (airframe.drift(&state), airframe.input_gain(&state));
+            let matched = self.matched_at(interval.u[3]);
             for i in 0..N_CHANNELS {
                 let (p, r) = (position_index(i), rate_index(i));
                 let accel = drift[i] + gain[i] * interval.u[i] + matched[i];
@@ -868,7 +910,15 @@ impl NdoSmc {
             Mode::TraditionalSmc => Target::Reference(&reference),
             Mode::GainScheduledSmc | Mode::Ndosmc => Target::Nominal(&nominal.u),
         };
-        let LawOutput { u, delta, gain } = self.actual_system_law(&x, target, &d_hat)?;
+        // The attitude channels' matched estimate scales with the collective thrust the law
+        // commands now (see `matched_at`), so that the cancellation of a weak rotor goes
+        // through the actuators together with the thrust it follows; the altitude channel's
+        // does not depend on it, so a first pass gives that thrust.
+        let mut law = self.actual_system_law(&x, target, &d_hat, self.held_u[3])?;
+        if config.mode == Mode::Ndosmc {
+            law = self.actual_system_law(&x, target, &d_hat, law.u[3])?;
+        }
+        let LawOutput { u, delta, gain } = law;
         if !u
             .iter()
             .chain(&delta)
@@ -898,11 +948,15 @@ impl NdoSmc {
     /// applied to the measured plant, with the robust reaching law `lambda*s + K(x)*sgn(s)`
     /// in place of `k*s + eta*sgn(s)` so that it keeps sliding under the disturbance and
     /// shows Remark 3's steady error `d/c`, not a reaching-law artefact.
+    ///
+    /// `thrust` (N) is the collective thrust the matched estimate is taken at
+    /// ([`Self::matched_at`]).
     fn actual_system_law(
         &self,
         x: &State,
         target: Target<'_>,
         d_hat: &[f64; 4],
+        thrust: f64,
     ) -> Result<LawOutput, ControlError> {
         let config = &self.config;
         let airframe = &config.airframe;
@@ -926,7 +980,7 @@ impl NdoSmc {
         };
         let mut delta = [0.0; 4];
         let mut equivalent = [0.0; 4];
-        let (matched, d_rate) = (self.matched_estimate(), self.d_hat_rate());
+        let (matched, d_rate) = (self.matched_at(thrust), self.d_hat_rate());
         // The surface slope within the loop's bandwidth (a third of the crossover).
         let slope_limit = if self.last_step > 0.0 {
             self.bandwidth() / 3.0
@@ -1512,6 +1566,44 @@ mod tests {
         assert_eq!(Mode::from_value(3), None);
         assert!(ControllerConfig::default().validate().is_ok());
         assert!(ControllerConfig::paper().validate().is_ok());
+    }
+
+    #[test]
+    fn a_weak_rotor_is_cancelled_as_its_thrust_changes() {
+        // A rotor that gives 10 % less thrust takes a quarter of that from the collective
+        // as a pitch moment, so the moment follows the thrust, which follows the vehicle's
+        // varying mass (eq. 38: 7 % at 1 rad/s). An additive estimate lags it by 1/g and
+        // leaves a pitch error of about 3e-5 rad; one per unit of thrust cancels it.
+        let config = ControllerConfig {
+            use_external_reference: true,
+            ..ControllerConfig::default()
+        };
+        let mut c = NdoSmc::new(config).unwrap();
+        c.initialize(0.0, &hover_state()).unwrap();
+        c.set_external_reference(&ReferenceSample {
+            value: [0.0, 0.0, 0.0, 2.0],
+            ..ReferenceSample::default()
+        });
+        let plant = Plant {
+            disturbance: crate::physics::DisturbanceProfile {
+                enabled: false,
+                ..Default::default()
+            },
+            ..Plant::default()
+        };
+        let (step, mut x, mut worst) = (1e-3, hover_state(), 0.0_f64);
+        for k in 0..6000 {
+            let t = c.time();
+            c.set_measurement(&x);
+            let u = c.output(t).unwrap().u;
+            let weak = [u[0], u[1] - 0.025 * u[3], u[2], u[3]];
+            x = plant.advance(&x, t, step, &weak, &[0.0; 4]);
+            c.advance(t, step, u).unwrap();
+            if k >= 3000 {
+                worst = worst.max(x[position_index(1)].abs());
+            }
+        }
+        assert!(worst < 1e-8, "pitch error {worst:e} rad");
     }
 
     #[test]
