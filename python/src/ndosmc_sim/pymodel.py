@@ -862,9 +862,12 @@ class NdoSmcModel:
         mid = (start.sample + sample) * 0.5
         drift, input_gain = _drift_gain(self.cfg.coef, mid.tolist())
         blend = -math.expm1(-gain * interval)
-        residual = (sample[1::2] - start.sample[1::2]) / interval - (drift + input_gain * u)
+        scale = self._matched_scales(float(u[3]))
+        residual = (
+            (sample[1::2] - start.sample[1::2]) / interval - (drift + input_gain * u)
+        ) / scale
         m = self.matched_before
-        return _filtered(m, blend, residual)
+        return _filtered(m, blend, residual, RESIDUAL_LIMIT)
 
     def _d_hat_rate_update(self, start: ObserverPoint) -> np.ndarray:
         """The filtered rate of ``d_hat`` after the observer's update from ``start``."""
@@ -875,7 +878,7 @@ class NdoSmcModel:
             return self.d_hat_rate_before
         blend = -math.expm1(-gain * interval)
         rate = (latest.estimate - start.estimate) / interval
-        return _filtered(self.d_hat_rate_before, blend, rate)
+        return _filtered(self.d_hat_rate_before, blend, rate, RESIDUAL_LIMIT)
 
     def _bandwidth_at(self, step: float) -> float:
         if step > 0.0:
@@ -931,6 +934,8 @@ class NdoSmcModel:
         measured = (after[0::2] - before[0::2]) / interval - 0.5 * (before[1::2] + after[1::2])
         blend = np.array([-math.expm1(-g * interval) for g in self.cfg.h.tolist()])
         estimate = start.estimate + blend * (measured - start.estimate)
+        # bounded against implausible samples (observer.rs ESTIMATE_LIMIT)
+        estimate = np.clip(estimate, -ESTIMATE_LIMIT, ESTIMATE_LIMIT)
         return ObserverPoint(time, sample, estimate)
 
     def _tracking(
@@ -1002,7 +1007,6 @@ class NdoSmcModel:
         )
         if not covered:
             return latest.sample, age
-        matched = self._matched_in_use()
         x = latest.sample.copy()
         start = taken
         for begin, end, u in applied[first:]:
@@ -1011,7 +1015,7 @@ class NdoSmcModel:
             if horizon <= 0.0:
                 continue
             drift, gain = _drift_gain(self.cfg.coef, x.tolist())
-            accel = drift + gain * u + matched
+            accel = drift + gain * u + self._matched_at(float(u[3]))
             x[0::2] += horizon * (x[1::2] + d_hat) + 0.5 * horizon * horizon * accel
             x[1::2] += horizon * accel
         if not np.all(np.isfinite(x)):
@@ -1040,8 +1044,17 @@ class NdoSmcModel:
         switching = np.where(in_layer, k * sat, k * np.sign(delta))
         return scale * lam * delta + switching
 
-    def _matched_in_use(self) -> np.ndarray:
-        return self.matched if self.cfg.mode == "ndosmc" else _ZEROS4
+    def _matched_scales(self, thrust: float) -> np.ndarray:
+        """Roll, pitch and yaw's matched estimate is held per unit of the collective thrust
+        relative to the hover thrust (at least MATCHED_THRUST_SCALE_MIN); altitude's is 1."""
+        relative = thrust / (self.cfg.airframe.m * self.cfg.airframe.g)
+        attitude = max(relative, MATCHED_THRUST_SCALE_MIN) if math.isfinite(relative) else 1.0
+        return np.array([attitude, attitude, attitude, 1.0])
+
+    def _matched_at(self, thrust: float) -> np.ndarray:
+        if self.cfg.mode != "ndosmc":
+            return _ZEROS4
+        return self.matched * self._matched_scales(thrust)
 
     def _compute(self) -> ControlOutput:
         cfg = self.cfg
@@ -1058,10 +1071,31 @@ class NdoSmcModel:
         else:
             xn = self.nominal
             position, rate, accel = xn[0::2], xn[1::2], gain_n * u_n + drift_n
+        # the attitude channels' matched estimate is taken at the thrust the law commands: a
+        # first pass gives it (the altitude channel does not depend on it)
+        u, delta, k = self._law(x, xs, drift, gain, position, rate, accel, d_hat, self.held_u[3])
         if cfg.mode == "ndosmc":
-            matched, d_rate = self.matched, self.d_hat_rate
-        else:
-            matched = d_rate = _ZEROS4
+            u, delta, k = self._law(x, xs, drift, gain, position, rate, accel, d_hat, u[3])
+        if not (np.all(np.isfinite(u)) and np.all(np.isfinite(delta)) and np.all(np.isfinite(k))):
+            raise ValueError("non-finite value in control output")
+        return ControlOutput(u, d_hat, ref[0], self.nominal, s, delta, k, age)
+
+    def _law(
+        self,
+        x: np.ndarray,
+        xs: list[float],
+        drift: np.ndarray,
+        gain: np.ndarray,
+        position: np.ndarray,
+        rate: np.ndarray,
+        accel: np.ndarray,
+        d_hat: np.ndarray,
+        thrust: float,
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The actual-system law with the matched estimate at ``thrust``: ``(u, delta, K)``."""
+        cfg = self.cfg
+        matched = self._matched_at(float(thrust))
+        d_rate = self.d_hat_rate if cfg.mode == "ndosmc" else _ZEROS4
         # the surface slope within the loop's bandwidth (a third of the crossover)
         slope_limit = self.bandwidth / 3.0 if self.last_step > 0.0 else math.inf
         c = np.minimum(cfg.c, slope_limit)
@@ -1092,23 +1126,24 @@ class NdoSmcModel:
         else:
             gain_cap = 0.0
         reaching = self._reaching(k, delta, gain_cap)
-        u = (equivalent - reaching) / gain
-        if not (np.all(np.isfinite(u)) and np.all(np.isfinite(delta)) and np.all(np.isfinite(k))):
-            raise ValueError("non-finite value in control output")
-        return ControlOutput(u, d_hat, ref[0], self.nominal, s, delta, k, age)
+        return (equivalent - reaching) / gain, delta, k
 
 
 _ZEROS4 = np.zeros(4)
+#: observer.rs ESTIMATE_LIMIT, ndosmc.rs RESIDUAL_LIMIT and MATCHED_THRUST_SCALE_MIN
+ESTIMATE_LIMIT = 100.0
+RESIDUAL_LIMIT = 1e3
+MATCHED_THRUST_SCALE_MIN = 0.1
 
 
-def _filtered(before: np.ndarray, blend: float, target: np.ndarray) -> np.ndarray:
-    """``before + blend (target - before)`` per channel, ``before`` where ``target`` is not
-    finite."""
+def _filtered(before: np.ndarray, blend: float, target: np.ndarray, limit: float) -> np.ndarray:
+    """``before + blend (target - before)`` within ``[-limit, limit]`` per channel, ``before``
+    where ``target`` is not finite."""
     if np.all(np.isfinite(target)):
-        return before + blend * (target - before)
+        return np.clip(before + blend * (target - before), -limit, limit)
     return np.array(
         [
-            b + blend * (t - b) if math.isfinite(t) else b
+            min(max(b + blend * (t - b), -limit), limit) if math.isfinite(t) else b
             for b, t in zip(before.tolist(), target.tolist(), strict=True)
         ]
     )
