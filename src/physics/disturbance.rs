@@ -143,6 +143,16 @@ impl InertiaVariation {
             ..*nominal
         }
     }
+
+    /// The rate of the mass of [`Self::airframe_at`], `dm/dt = m * 0.01*alpha4 * omega *
+    /// cos(omega*t)` (kg/s); 0 when disabled. Analytic, so that an integrator that uses the
+    /// derivative of `1/m` (the horizontal rows' Hermite rule) keeps its order.
+    pub fn mass_rate(&self, nominal: &Airframe, t: f64) -> f64 {
+        if !self.enabled {
+            return 0.0;
+        }
+        nominal.m * (0.01 * self.alpha_percent[3]) * self.omega * (self.omega * t).cos()
+    }
 }
 
 #[cfg(test)]
@@ -232,5 +242,30 @@ mod tests {
             ..v
         };
         assert_eq!(off.airframe_at(&nominal, t), nominal);
+    }
+
+    #[test]
+    fn the_mass_rate_is_the_derivative_of_the_mass() {
+        let nominal = Airframe::default();
+        let v = InertiaVariation {
+            omega: 1.7,
+            ..InertiaVariation::default()
+        };
+        let mass = |t: f64| v.airframe_at(&nominal, t).m;
+        for t in [0.0, 0.9, 2.4, 6.0] {
+            // A central difference, exact to O(e^2) = 1e-12 relative, rounding 1e-11.
+            let e = 1e-6;
+            let numeric = (mass(t + e) - mass(t - e)) / (2.0 * e);
+            let rate = v.mass_rate(&nominal, t);
+            assert!(
+                (rate - numeric).abs() < 1e-9 * nominal.m,
+                "{rate} vs {numeric}"
+            );
+        }
+        let off = InertiaVariation {
+            enabled: false,
+            ..v
+        };
+        assert_eq!(off.mass_rate(&nominal, 1.0), 0.0);
     }
 }

@@ -81,6 +81,11 @@ impl Plant {
         self.inertia.airframe_at(&self.airframe, t)
     }
 
+    /// The rate of the mass at `t` (kg/s), see [`InertiaVariation::mass_rate`].
+    pub fn mass_rate_at(&self, t: f64) -> f64 {
+        self.inertia.mass_rate(&self.airframe, t)
+    }
+
     /// The applied mismatched disturbance at `t`: profile plus the external input `d_ext`.
     pub fn mismatched_at(&self, t: f64, d_ext: &[f64; 4]) -> [f64; 4] {
         let profile = self.disturbance.mismatched(t);
@@ -148,7 +153,7 @@ impl Plant {
     /// gives the same bits; a test checks it), with the time-dependent terms taken from the
     /// cache by reference.
     #[inline]
-    fn one_sided_step(
+    pub(super) fn one_sided_step(
         &self,
         x: &[f64; N_STATES],
         t_start: f64,

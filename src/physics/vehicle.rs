@@ -211,11 +211,174 @@ impl InputCache {
     }
 }
 
+/// The horizontal acceleration `a = n(phi, theta, psi) * U4/m(t)` and its time derivative
+/// at one end of a sub-interval, on one side of the disturbance onset.
+#[derive(Clone, Copy)]
+struct HorizontalEnd {
+    /// The time's bits and the side of the onset the values hold for: the end of one
+    /// sub-interval is the start of the next only when both agree.
+    key: (u64, bool),
+    /// `(x'', y'')` (m/s2).
+    accel: [f64; 2],
+    /// `(x''', y''')` (m/s3).
+    rate: [f64; 2],
+}
+
+impl HorizontalEnd {
+    /// The values at time `t` of eq. 6's state `x` with thrust `u4`, on the side `active`.
+    ///
+    /// `a = n * s` with `n = (c_phi s_theta c_psi + s_phi s_psi, c_phi s_theta s_psi - s_phi
+    /// c_psi)` and `s = U4 * b4(t)`; `a' = n' s + n s'`, where `n'` follows from the angle
+    /// derivatives (eq. 6's kinematic rows: rate state plus the mismatched disturbance) and
+    /// `s' = U4 * db4/dt = -U4 * m' * b4^2` (the inertia variation also varies the mass).
+    #[inline(always)]
+    fn at(
+        plant: &Plant,
+        x: &[f64; N_STATES],
+        t: f64,
+        active: bool,
+        u4: f64,
+        d_ext: &[f64; 4],
+        forcing: &mut ForcingCache,
+    ) -> Self {
+        let (sin_phi, cos_phi) = x[0].sin_cos();
+        let (sin_theta, cos_theta) = x[2].sin_cos();
+        let (sin_psi, cos_psi) = x[4].sin_cos();
+        let f = forcing.at(plant, t, active, d_ext);
+        let b4 = f.coefficients.b[3];
+        let (rate_phi, rate_theta, rate_psi) = (x[1] + f.d[0], x[3] + f.d[1], x[5] + f.d[2]);
+        let specific_thrust = u4 * b4;
+        let specific_thrust_rate = -u4 * plant.mass_rate_at(t) * b4 * b4;
+        let nx = cos_phi * sin_theta * cos_psi + sin_phi * sin_psi;
+        let ny = cos_phi * sin_theta * sin_psi - sin_phi * cos_psi;
+        let dnx = (-sin_phi * sin_theta * cos_psi + cos_phi * sin_psi) * rate_phi
+            + cos_phi * cos_theta * cos_psi * rate_theta
+            - ny * rate_psi;
+        let dny = (-sin_phi * sin_theta * sin_psi - cos_phi * cos_psi) * rate_phi
+            + cos_phi * cos_theta * sin_psi * rate_theta
+            + nx * rate_psi;
+        Self {
+            key: (t.to_bits(), active),
+            accel: [nx * specific_thrust, ny * specific_thrust],
+            rate: [
+                dnx * specific_thrust + nx * specific_thrust_rate,
+                dny * specific_thrust + ny * specific_thrust_rate,
+            ],
+        }
+    }
+}
+
+/// Position and velocity after `h` from `p`, `v` under an acceleration known with its rate
+/// at both ends (`a0, r0` at the start, `a1, r1` at the end): the two-point Hermite
+/// (Euler-Maclaurin) quadrature of `v' = a`, `p' = v`, exact for a cubic `a(t)`:
+///
+/// ```text
+/// v1 = v + h (a0 + a1)/2 + h^2 (r0 - r1)/12
+/// p1 = p + h v + h^2 (7 a0 + 3 a1)/20 + h^3 (r0/20 - r1/30)
+/// ```
+#[inline(always)]
+fn hermite_translation(p: f64, v: f64, h: f64, a0: f64, r0: f64, a1: f64, r1: f64) -> (f64, f64) {
+    let v1 = v + h * (0.5 * (a0 + a1) + h * ((r0 - r1) * (1.0 / 12.0)));
+    let p1 = p + h * (v + h * (0.35 * a0 + 0.15 * a1 + h * (0.05 * r0 - r1 * (1.0 / 30.0))));
+    (p1, v1)
+}
+
 impl Plant {
     /// Advance the vehicle from `t` over `h` (> 0, finite) with `drive` and `d_ext` held:
     /// the RK4 sub-steps of [`Plant::advance`], each sub-step split at the disturbance
-    /// onset and at the fault start, with the horizontal translation in the same stages.
+    /// onset and at the fault start.
+    ///
+    /// With generalised inputs eq. 6's eight states are integrated by [`Plant::advance`]'s
+    /// own step (the same bits) and the horizontal translation, which does not feed back
+    /// into them, by the Hermite quadrature of its acceleration over each sub-interval:
+    /// one evaluation of `sin`/`cos` of the attitude per sub-step instead of one per RK4
+    /// stage. With rotor-level actuation the horizontal rows stay in eq. 6's RK4 stages.
     pub fn advance_vehicle(
+        &self,
+        s: &VehicleState,
+        t: f64,
+        h: f64,
+        drive: &Drive<'_>,
+        d_ext: &[f64; 4],
+    ) -> VehicleState {
+        match drive {
+            Drive::Generalized(u) => self.advance_generalized(s, t, h, u, d_ext),
+            Drive::Rotors { .. } => self.advance_coupled(s, t, h, drive, d_ext),
+        }
+    }
+
+    /// [`Plant::advance_vehicle`] with generalised inputs: the sub-steps and the onset split
+    /// of [`Plant::advance`], eq. 6 by its RK4 step, `x, y` by [`hermite_translation`].
+    fn advance_generalized(
+        &self,
+        s: &VehicleState,
+        t: f64,
+        h: f64,
+        u: &[f64; 4],
+        d_ext: &[f64; 4],
+    ) -> VehicleState {
+        let n = self.substeps(h);
+        let mut x = s.x;
+        let mut horizontal = s.horizontal;
+        let mut forcing = ForcingCache::default();
+        let mut carried: Option<HorizontalEnd> = None;
+        let mut piece = |x: &mut [f64; N_STATES],
+                         horizontal: &mut [f64; N_HORIZONTAL],
+                         forcing: &mut ForcingCache,
+                         a: f64,
+                         b: f64| {
+            let active = self.disturbance.is_active(a);
+            // The previous piece's end is this one's start unless the onset lies between
+            // (same time, the other side's disturbance): then the start is evaluated anew.
+            let start = match carried {
+                Some(end) if end.key == (a.to_bits(), active) => end,
+                _ => HorizontalEnd::at(self, x, a, active, u[3], d_ext, forcing),
+            };
+            *x = self.one_sided_step(x, a, b, u, d_ext, forcing);
+            let end = HorizontalEnd::at(self, x, b, active, u[3], d_ext, forcing);
+            let step = b - a;
+            for axis in 0..2 {
+                let (p, v) = hermite_translation(
+                    horizontal[2 * axis],
+                    horizontal[2 * axis + 1],
+                    step,
+                    start.accel[axis],
+                    start.rate[axis],
+                    end.accel[axis],
+                    end.rate[axis],
+                );
+                horizontal[2 * axis] = p;
+                horizontal[2 * axis + 1] = v;
+            }
+            carried = Some(end);
+        };
+        let mut t_start = t;
+        for j in 1..=n {
+            let t_end = if j == n {
+                t + h
+            } else {
+                t + h * (j as f64 / n as f64)
+            };
+            if self.disturbance.onset_inside(t_start, t_end) {
+                let onset = self.disturbance.onset;
+                piece(&mut x, &mut horizontal, &mut forcing, t_start, onset);
+                piece(&mut x, &mut horizontal, &mut forcing, onset, t_end);
+            } else {
+                piece(&mut x, &mut horizontal, &mut forcing, t_start, t_end);
+            }
+            t_start = t_end;
+        }
+        VehicleState {
+            x,
+            horizontal,
+            w: s.w,
+            attitude: s.attitude,
+        }
+    }
+
+    /// [`Plant::advance_vehicle`] with every state in one RK4 (rotor-level actuation; with
+    /// generalised inputs the reference the Hermite rule is tested against).
+    fn advance_coupled(
         &self,
         s: &VehicleState,
         t: f64,
@@ -605,12 +768,33 @@ impl Plant {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::DisturbanceProfile;
     use crate::physics::quadrotor::{State, as_array};
     use crate::physics::rotors::{CommandKind, Layout};
+    use crate::physics::{Airframe, DisturbanceProfile};
 
     fn quiet() -> Plant {
         crate::physics::plant::tests::quiet_plant()
+    }
+
+    /// eq. 6's states of [`Plant::advance_vehicle`] against [`Plant::advance`], bit for bit,
+    /// over steps of varying length from `t0`, some not a multiple of `max_step`.
+    fn assert_paper_bits(plant: &Plant, x0: [f64; N_STATES], u: [f64; 4], t0: f64, steps: usize) {
+        let mut a = State::from_column_slice(&x0);
+        let mut s = VehicleState {
+            x: x0,
+            horizontal: [0.5, 1.0, -0.3, -0.6],
+            ..VehicleState::default()
+        };
+        let d_ext = [0.01, 0.0, -0.02, 0.03];
+        let mut t = t0;
+        for k in 0..steps {
+            let h = [1e-3, 7.3e-4, 2.5e-3][k % 3];
+            a = plant.advance(&a, t, h, &u, &d_ext);
+            s = plant.advance_vehicle(&s, t, h, &Drive::Generalized(u), &d_ext);
+            t += h;
+        }
+        let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(as_array(&a)), bits(&s.x));
     }
 
     #[test]
@@ -623,22 +807,151 @@ mod tests {
             ..Plant::default()
         };
         let x0 = [0.2, -0.1, 0.15, 0.3, -0.4, 0.2, 1.0, -0.5];
-        let mut a = State::from_column_slice(&x0);
-        let mut s = VehicleState {
-            x: x0,
+        assert_paper_bits(&plant, x0, [0.01, -0.02, 0.005, 1.9], 0.0, 40);
+        // The paper's plant through its onset at 6 s, tilted and turning, with the
+        // gyroscopic term: 60 steps from 5.98 s (the onset falls inside a sub-step).
+        let (plant, s, u, _, _) = turning_flight();
+        assert_paper_bits(&plant, s.x, u, 5.98, 60);
+    }
+
+    #[test]
+    fn the_hermite_rule_is_exact_for_a_cubic_acceleration() {
+        // a(t) = c0 + c1 s + c2 s^2 + c3 s^3 with s = t - t0: v and p in closed form.
+        let c = [0.7, -2.3, 4.1, -9.5];
+        let (p0, v0) = (1.25, -0.4);
+        let accel = |s: f64| c[0] + s * (c[1] + s * (c[2] + s * c[3]));
+        let rate = |s: f64| c[1] + s * (2.0 * c[2] + s * 3.0 * c[3]);
+        let velocity =
+            |s: f64| v0 + s * (c[0] + s * (c[1] / 2.0 + s * (c[2] / 3.0 + s * c[3] / 4.0)));
+        let position = |s: f64| {
+            p0 + s
+                * (v0 + s * (c[0] / 2.0 + s * (c[1] / 6.0 + s * (c[2] / 12.0 + s * c[3] / 20.0))))
+        };
+        for h in [1e-4, 0.01, 0.3, 1.0] {
+            let (p1, v1) = hermite_translation(p0, v0, h, accel(0.0), rate(0.0), accel(h), rate(h));
+            assert!(
+                (v1 - velocity(h)).abs() < 1e-15 * 8.0,
+                "h {h}: v {v1} vs {}",
+                velocity(h)
+            );
+            assert!(
+                (p1 - position(h)).abs() < 1e-15 * 8.0,
+                "h {h}: p {p1} vs {}",
+                position(h)
+            );
+        }
+        // A quartic is not integrated exactly: the rule is of order four, not higher.
+        let (p1, v1) = hermite_translation(0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 4.0);
+        assert!((v1 - 0.2).abs() > 1e-3 && (p1 - 1.0 / 30.0).abs() > 1e-4);
+    }
+
+    /// A tilted, turning flight of the paper's plant (disturbance onset at 6 s, varying
+    /// inertia and mass, gyroscopic term), started at `t0 = 5.75 s`: steps of 0.73 ms, so
+    /// that the onset falls strictly inside a sub-step.
+    fn turning_flight() -> (Plant, VehicleState, [f64; 4], f64, f64) {
+        let plant = Plant {
+            airframe: Airframe {
+                omega_r: 40.0,
+                ..Airframe::default()
+            },
+            ..Plant::default()
+        };
+        let s = VehicleState {
+            x: [0.3, 0.5, -0.2, 0.8, 0.5, 2.0, 1.0, 0.0],
+            horizontal: [0.5, 1.0, -0.3, -0.6],
             ..VehicleState::default()
         };
-        let u = [0.01, -0.02, 0.005, 1.9];
-        let d_ext = [0.01, 0.0, -0.02, 0.03];
-        let mut t = 0.0;
-        for k in 0..40 {
-            let h = [1e-3, 7.3e-4, 2.5e-3][k % 3];
-            a = plant.advance(&a, t, h, &u, &d_ext);
-            s = plant.advance_vehicle(&s, t, h, &Drive::Generalized(u), &d_ext);
-            t += h;
+        (plant, s, [2e-3, -1e-3, 3e-3, 2.0], 5.75, 7.3e-4)
+    }
+
+    fn run_flight(
+        plant: &Plant,
+        s: &VehicleState,
+        u: &[f64; 4],
+        t0: f64,
+        step: f64,
+        steps: usize,
+        advance: impl Fn(&Plant, &VehicleState, f64, f64, &Drive<'_>, &[f64; 4]) -> VehicleState,
+    ) -> Vec<VehicleState> {
+        let d_ext = [0.01, -0.02, 0.03, 0.0];
+        let mut out = vec![*s];
+        for k in 0..steps {
+            let last = *out.last().unwrap();
+            out.push(advance(
+                plant,
+                &last,
+                t0 + k as f64 * step,
+                step,
+                &Drive::Generalized(*u),
+                &d_ext,
+            ));
         }
-        let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
-        assert_eq!(bits(as_array(&a)), bits(&s.x));
+        out
+    }
+
+    /// The horizontal states of `a` minus those of `b`, largest magnitude.
+    fn horizontal_error(a: &VehicleState, b: &VehicleState) -> f64 {
+        (0..N_HORIZONTAL)
+            .map(|i| (a.horizontal[i] - b.horizontal[i]).abs())
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn the_horizontal_states_match_a_fine_coupled_rk4_through_the_onset() {
+        // Reference: every state in one RK4 (the integration before the Hermite rule) at
+        // 1 us, 100 times finer than the default. Extrapolating the coarse-step errors of
+        // the next test by h^4, both schemes' truncation errors at the default 0.1 ms are
+        // about 1e-16 here, so what remains is rounding: about eps * |v| = 4e-16 per sub-step
+        // on the reference's 3.65e5 sub-steps, a random walk of about 3e-13 (6e-14 measured).
+        // A mistake in the rule's rate terms would show as an h^2 error of about 1e-9.
+        let (plant, s, u, t0, step) = turning_flight();
+        let fine = Plant {
+            max_step: 1e-6,
+            ..plant
+        };
+        let hermite = run_flight(&plant, &s, &u, t0, step, 500, Plant::advance_vehicle);
+        let reference = run_flight(&fine, &s, &u, t0, step, 500, Plant::advance_coupled);
+        let worst = hermite
+            .iter()
+            .zip(&reference)
+            .map(|(a, b)| horizontal_error(a, b))
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-12, "largest difference {worst:e}");
+        // The flight does tilt and turn: the horizontal speed and the yaw change by O(1).
+        let (first, last) = (&hermite[0], &hermite[500]);
+        assert!((last.horizontal[1] - first.horizontal[1]).abs() > 0.5);
+        assert!((last.x[4] - first.x[4]).abs() > 0.5);
+    }
+
+    #[test]
+    fn the_horizontal_states_converge_with_order_four() {
+        // One call over 0.4 s through the onset, sub-steps of horizon/40 and horizon/80
+        // against horizon/12800: the rule and eq. 6's RK4 nodes are both of order four.
+        let (plant, s, u, t0, _) = turning_flight();
+        let horizon = 0.4;
+        let drive = Drive::Generalized(u);
+        let d_ext = [0.01, -0.02, 0.03, 0.0];
+        let reference = Plant {
+            max_step: horizon / 12800.0,
+            ..plant
+        }
+        .advance_coupled(&s, t0, horizon, &drive, &d_ext);
+        let err = |n: f64| {
+            let coarse = Plant {
+                max_step: horizon / n,
+                ..plant
+            };
+            horizontal_error(
+                &coarse.advance_vehicle(&s, t0, horizon, &drive, &d_ext),
+                &reference,
+            )
+        };
+        let (coarse, fine) = (err(40.0), err(80.0));
+        let ratio = coarse / fine;
+        assert!(
+            (13.0..19.0).contains(&ratio),
+            "error ratio {ratio} ({coarse:e} / {fine:e})"
+        );
     }
 
     #[test]
