@@ -2,8 +2,8 @@
 
 use super::disturbance::{DisturbanceProfile, InertiaVariation};
 use super::quadrotor::{
-    Airframe, Coefficients, N_STATES, State, as_array, derivative_of, derivative_with, from_array,
-    rk4_accumulate, rk4_stage,
+    Airframe, Coefficients, N_STATES, State, as_array, derivative_of, derivative_with,
+    derivative_with_cosines, from_array, rk4_accumulate, rk4_stage,
 };
 
 /// Upper bound on the number of RK4 sub-steps of one [`Plant::advance`] call (about a
@@ -153,9 +153,28 @@ impl Plant {
     /// gives the same bits; a test checks it), with the time-dependent terms taken from the
     /// cache by reference.
     #[inline]
-    pub(super) fn one_sided_step(
+    fn one_sided_step(
         &self,
         x: &[f64; N_STATES],
+        t_start: f64,
+        t_end: f64,
+        u: &[f64; 4],
+        d_ext: &[f64; 4],
+        forcing: &mut ForcingCache,
+    ) -> [f64; N_STATES] {
+        let cosines = (x[0].cos(), x[2].cos());
+        self.one_sided_step_from(x, cosines, t_start, t_end, u, d_ext, forcing)
+    }
+
+    /// [`Self::one_sided_step`] given `(cos(x[0]), cos(x[2]))` of the start state, for a
+    /// caller that has them already (the vehicle's horizontal rule evaluates them at every
+    /// sub-step end): the same values into the same operations, so the same bits.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn one_sided_step_from(
+        &self,
+        x: &[f64; N_STATES],
+        (cos_phi, cos_theta): (f64, f64),
         t_start: f64,
         t_end: f64,
         u: &[f64; 4],
@@ -169,7 +188,8 @@ impl Plant {
         // The weighted sum k1 + 2 k2 + 2 k3 + k4 is accumulated stage by stage, in the order
         // in which the formula adds its terms (so the same bits): only x, the sum and one
         // stage are live across the calls of cos, not all four slopes.
-        let k = forcing.at(self, t_start, active, d_ext).derivative(x, u);
+        let f = forcing.at(self, t_start, active, d_ext);
+        let k = derivative_with_cosines(&f.coefficients, x, u, &f.d, &f.dm, cos_phi, cos_theta);
         let mut sum = k;
         let f_mid = forcing.at(self, t_mid, active, d_ext);
         let k = f_mid.derivative(&rk4_stage(x, &k, half), u);

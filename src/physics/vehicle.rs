@@ -218,6 +218,9 @@ struct HorizontalEnd {
     /// The time's bits and the side of the onset the values hold for: the end of one
     /// sub-interval is the start of the next only when both agree.
     key: (u64, bool),
+    /// `cos(phi)`, `cos(theta)` of the state there, which the next sub-step's first RK4
+    /// stage of eq. 6 needs too.
+    cosines: (f64, f64),
     /// `(x'', y'')` (m/s2).
     accel: [f64; 2],
     /// `(x''', y''')` (m/s3).
@@ -259,6 +262,7 @@ impl HorizontalEnd {
             + nx * rate_psi;
         Self {
             key: (t.to_bits(), active),
+            cosines: (cos_phi, cos_theta),
             accel: [nx * specific_thrust, ny * specific_thrust],
             rate: [
                 dnx * specific_thrust + nx * specific_thrust_rate,
@@ -334,7 +338,7 @@ impl Plant {
                 Some(end) if end.key == (a.to_bits(), active) => end,
                 _ => HorizontalEnd::at(self, x, a, active, u[3], d_ext, forcing),
             };
-            *x = self.one_sided_step(x, a, b, u, d_ext, forcing);
+            *x = self.one_sided_step_from(x, start.cosines, a, b, u, d_ext, forcing);
             let end = HorizontalEnd::at(self, x, b, active, u[3], d_ext, forcing);
             let step = b - a;
             for axis in 0..2 {
