@@ -819,6 +819,26 @@ mod tests {
     }
 
     #[test]
+    fn the_paper_states_keep_their_bits_over_the_papers_twenty_seconds() {
+        // The default plant and examples/plant_steps.rs's workload: 20 000 steps of 1 ms
+        // from rest with hover thrust held, through the onset (the mass varies, so the
+        // plant tilts, turns and falls). Every step's eight states, bit for bit.
+        let plant = Plant::default();
+        let u = [0.0, 0.0, 0.0, plant.airframe.hover_thrust()];
+        let drive = Drive::Generalized(u);
+        let mut a = State::zeros();
+        let mut s = VehicleState::default();
+        for k in 0..20_000 {
+            let t = k as f64 * 1e-3;
+            a = plant.advance(&a, t, 1e-3, &u, &[0.0; 4]);
+            s = plant.advance_vehicle(&s, t, 1e-3, &drive, &[0.0; 4]);
+            let same = (0..N_STATES).all(|i| a[i].to_bits() == s.x[i].to_bits());
+            assert!(same, "step {k}: {:?} vs {:?}", as_array(&a), s.x);
+        }
+        assert!(s.x[0].abs() > 0.1 && s.horizontal[0].abs() > 1.0, "{s:?}");
+    }
+
+    #[test]
     fn the_hermite_rule_is_exact_for_a_cubic_acceleration() {
         // a(t) = c0 + c1 s + c2 s^2 + c3 s^3 with s = t - t0: v and p in closed form.
         let c = [0.7, -2.3, 4.1, -9.5];
