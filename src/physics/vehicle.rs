@@ -325,7 +325,15 @@ impl Plant {
         let mut x = s.x;
         let mut horizontal = s.horizontal;
         let mut forcing = ForcingCache::default();
-        let mut carried: Option<HorizontalEnd> = None;
+        let mut carried = HorizontalEnd::at(
+            self,
+            &x,
+            t,
+            self.disturbance.is_active(t),
+            u[3],
+            d_ext,
+            &mut forcing,
+        );
         let mut piece = |x: &mut [f64; N_STATES],
                          horizontal: &mut [f64; N_HORIZONTAL],
                          forcing: &mut ForcingCache,
@@ -334,9 +342,10 @@ impl Plant {
             let active = self.disturbance.is_active(a);
             // The previous piece's end is this one's start unless the onset lies between
             // (same time, the other side's disturbance): then the start is evaluated anew.
-            let start = match carried {
-                Some(end) if end.key == (a.to_bits(), active) => end,
-                _ => HorizontalEnd::at(self, x, a, active, u[3], d_ext, forcing),
+            let start = if carried.key == (a.to_bits(), active) {
+                carried
+            } else {
+                HorizontalEnd::at(self, x, a, active, u[3], d_ext, forcing)
             };
             *x = self.one_sided_step_from(x, start.cosines, a, b, u, d_ext, forcing);
             let end = HorizontalEnd::at(self, x, b, active, u[3], d_ext, forcing);
@@ -354,7 +363,7 @@ impl Plant {
                 horizontal[2 * axis] = p;
                 horizontal[2 * axis + 1] = v;
             }
-            carried = Some(end);
+            carried = end;
         };
         let mut t_start = t;
         for j in 1..=n {
