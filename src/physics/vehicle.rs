@@ -211,6 +211,64 @@ impl InputCache {
     }
 }
 
+/// Sines and cosines of the attitude `phi, theta, psi` at one state.
+#[derive(Clone, Copy)]
+struct AttitudeTrig {
+    angles: [f64; 3],
+    sin: [f64; 3],
+    cos: [f64; 3],
+}
+
+/// Largest angle increment over a sub-step that [`AttitudeTrig::advanced_to`] takes by
+/// its series (100 rad/s at the default 0.1 ms); a larger one takes libm.
+const MAX_SERIES_INCREMENT: f64 = 1e-2;
+
+impl AttitudeTrig {
+    /// From libm.
+    #[inline(always)]
+    fn of(x: &[f64; N_STATES]) -> Self {
+        let angles = [x[0], x[2], x[4]];
+        let [(s0, c0), (s1, c1), (s2, c2)] = angles.map(f64::sin_cos);
+        Self {
+            angles,
+            sin: [s0, s1, s2],
+            cos: [c0, c1, c2],
+        }
+    }
+
+    /// At `x`, from these values at a nearby state: `cos(phi)`, `cos(theta)` from libm
+    /// (eq. 6's first RK4 stage takes them, so they must be libm's bits), the sines and
+    /// yaw's cosine by the angle-addition formulas with the increment's sine and cosine by
+    /// their Taylor series (to `d^7` and `d^6`: below 1e-17 for `|d| <= 1e-2`).
+    #[inline(always)]
+    fn advanced_to(&self, x: &[f64; N_STATES]) -> Self {
+        let angles = [x[0], x[2], x[4]];
+        let delta: [f64; 3] = std::array::from_fn(|i| angles[i] - self.angles[i]);
+        if !delta.iter().all(|d| d.abs() <= MAX_SERIES_INCREMENT) {
+            return Self::of(x);
+        }
+        let series = |d: f64| {
+            let d2 = d * d;
+            let sin = d
+                * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0) * (1.0 - d2 * (1.0 / 42.0))));
+            let cos = 1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0)));
+            (sin, cos)
+        };
+        let (s0, c0) = series(delta[0]);
+        let (s1, c1) = series(delta[1]);
+        let (s2, c2) = series(delta[2]);
+        Self {
+            angles,
+            sin: [
+                self.sin[0] * c0 + self.cos[0] * s0,
+                self.sin[1] * c1 + self.cos[1] * s1,
+                self.sin[2] * c2 + self.cos[2] * s2,
+            ],
+            cos: [x[0].cos(), x[2].cos(), self.cos[2] * c2 - self.sin[2] * s2],
+        }
+    }
+}
+
 /// The horizontal acceleration `a = n(phi, theta, psi) * U4/m(t)` and its time derivative
 /// at one end of a sub-interval, on one side of the disturbance onset.
 #[derive(Clone, Copy)]
@@ -218,9 +276,9 @@ struct HorizontalEnd {
     /// The time's bits and the side of the onset the values hold for: the end of one
     /// sub-interval is the start of the next only when both agree.
     key: (u64, bool),
-    /// `cos(phi)`, `cos(theta)` of the state there, which the next sub-step's first RK4
-    /// stage of eq. 6 needs too.
-    cosines: (f64, f64),
+    /// The attitude's sines and cosines there (`cos(phi)`, `cos(theta)` libm's: the next
+    /// sub-step's first RK4 stage of eq. 6 takes them).
+    trig: AttitudeTrig,
     /// `(x'', y'')` (m/s2).
     accel: [f64; 2],
     /// `(x''', y''')` (m/s3).
@@ -235,18 +293,19 @@ impl HorizontalEnd {
     /// derivatives (eq. 6's kinematic rows: rate state plus the mismatched disturbance) and
     /// `s' = U4 * db4/dt = -U4 * m' * b4^2` (the inertia variation also varies the mass).
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
     fn at(
         plant: &Plant,
         x: &[f64; N_STATES],
+        trig: AttitudeTrig,
         t: f64,
         active: bool,
         u4: f64,
         d_ext: &[f64; 4],
         forcing: &mut ForcingCache,
     ) -> Self {
-        let (sin_phi, cos_phi) = x[0].sin_cos();
-        let (sin_theta, cos_theta) = x[2].sin_cos();
-        let (sin_psi, cos_psi) = x[4].sin_cos();
+        let [sin_phi, sin_theta, sin_psi] = trig.sin;
+        let [cos_phi, cos_theta, cos_psi] = trig.cos;
         let f = forcing.at(plant, t, active, d_ext);
         let b4 = f.coefficients.b[3];
         let (rate_phi, rate_theta, rate_psi) = (x[1] + f.d[0], x[3] + f.d[1], x[5] + f.d[2]);
@@ -262,7 +321,7 @@ impl HorizontalEnd {
             + nx * rate_psi;
         Self {
             key: (t.to_bits(), active),
-            cosines: (cos_phi, cos_theta),
+            trig,
             accel: [nx * specific_thrust, ny * specific_thrust],
             rate: [
                 dnx * specific_thrust + nx * specific_thrust_rate,
@@ -328,6 +387,7 @@ impl Plant {
         let mut carried = HorizontalEnd::at(
             self,
             &x,
+            AttitudeTrig::of(&x),
             t,
             self.disturbance.is_active(t),
             u[3],
@@ -345,10 +405,12 @@ impl Plant {
             let start = if carried.key == (a.to_bits(), active) {
                 carried
             } else {
-                HorizontalEnd::at(self, x, a, active, u[3], d_ext, forcing)
+                HorizontalEnd::at(self, x, carried.trig, a, active, u[3], d_ext, forcing)
             };
-            *x = self.one_sided_step_from(x, start.cosines, a, b, u, d_ext, forcing);
-            let end = HorizontalEnd::at(self, x, b, active, u[3], d_ext, forcing);
+            let cosines = (start.trig.cos[0], start.trig.cos[1]);
+            *x = self.one_sided_step_from(x, cosines, a, b, u, d_ext, forcing);
+            let trig = start.trig.advanced_to(x);
+            let end = HorizontalEnd::at(self, x, trig, b, active, u[3], d_ext, forcing);
             let step = b - a;
             for axis in 0..2 {
                 let (p, v) = hermite_translation(
@@ -876,6 +938,43 @@ mod tests {
         // A quartic is not integrated exactly: the rule is of order four, not higher.
         let (p1, v1) = hermite_translation(0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 4.0);
         assert!((v1 - 0.2).abs() > 1e-3 && (p1 - 1.0 / 30.0).abs() > 1e-4);
+    }
+
+    #[test]
+    fn the_attitude_trig_by_series_follows_libm_over_a_sub_steps_chain() {
+        // Ten sub-steps of one call, increments up to the limit: the series values stay
+        // within a few ulps of libm's, cos(phi) and cos(theta) are libm's bits.
+        let mut x = [0.0; N_STATES];
+        let (start, rates) = ([0.3, -1.2, 2.9], [9.8e-3, -7e-3, 9.5e-3]);
+        for i in 0..3 {
+            x[2 * i] = start[i];
+        }
+        // Clear of the limit (an increment of 0.31 - 0.3 already rounds above 1e-2).
+        assert!(
+            rates
+                .iter()
+                .all(|r: &f64| r.abs() < 0.99 * MAX_SERIES_INCREMENT)
+        );
+        let mut trig = AttitudeTrig::of(&x);
+        for _ in 0..10 {
+            for i in 0..3 {
+                x[2 * i] += rates[i];
+            }
+            trig = trig.advanced_to(&x);
+            let exact = AttitudeTrig::of(&x);
+            for i in 0..3 {
+                assert!((trig.sin[i] - exact.sin[i]).abs() < 2e-15, "sin {i}");
+                assert!((trig.cos[i] - exact.cos[i]).abs() < 2e-15, "cos {i}");
+            }
+            assert_eq!(trig.cos[0].to_bits(), x[0].cos().to_bits());
+            assert_eq!(trig.cos[1].to_bits(), x[2].cos().to_bits());
+        }
+        // A larger increment takes libm for everything.
+        x[4] += 2.0 * MAX_SERIES_INCREMENT;
+        let far = trig.advanced_to(&x);
+        let exact = AttitudeTrig::of(&x);
+        assert_eq!(far.sin.map(f64::to_bits), exact.sin.map(f64::to_bits));
+        assert_eq!(far.cos.map(f64::to_bits), exact.cos.map(f64::to_bits));
     }
 
     /// A tilted, turning flight of the paper's plant (disturbance onset at 6 s, varying
