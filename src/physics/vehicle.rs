@@ -531,7 +531,10 @@ impl Plant {
 
     /// The inputs at stage time `tau` of a step that started at `t0` with rotor speeds
     /// `w0`, on the side of the fault start given by `faulty`.
-    #[inline]
+    // Always inlined: the RK4s call it at every stage, and whether LLVM inlines it otherwise
+    // moves with unrelated code in this module (measured per rotor-level step: 40,548 when
+    // it was not inlined, 39,610 inlined).
+    #[inline(always)]
     fn stage_inputs(
         &self,
         drive: &Drive<'_>,
