@@ -148,10 +148,16 @@ impl InertiaVariation {
     /// cos(omega*t)` (kg/s); 0 when disabled. Analytic, so that an integrator that uses the
     /// derivative of `1/m` (the horizontal rows' Hermite rule) keeps its order.
     pub fn mass_rate(&self, nominal: &Airframe, t: f64) -> f64 {
+        self.mass_rate_amplitude(nominal) * (self.omega * t).cos()
+    }
+
+    /// The amplitude of [`Self::mass_rate`], `m * 0.01*alpha4 * omega` (kg/s), for an
+    /// integrator that has `cos(omega*t)` already; 0 when disabled.
+    pub fn mass_rate_amplitude(&self, nominal: &Airframe) -> f64 {
         if !self.enabled {
             return 0.0;
         }
-        nominal.m * (0.01 * self.alpha_percent[3]) * self.omega * (self.omega * t).cos()
+        nominal.m * (0.01 * self.alpha_percent[3]) * self.omega
     }
 }
 

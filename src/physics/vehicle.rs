@@ -211,60 +211,97 @@ impl InputCache {
     }
 }
 
-/// Sines and cosines of the attitude `phi, theta, psi` at one state.
-#[derive(Clone, Copy)]
-struct AttitudeTrig {
-    angles: [f64; 3],
-    sin: [f64; 3],
-    cos: [f64; 3],
+/// An angle with its sine and cosine.
+#[derive(Clone, Copy, Debug)]
+struct Phase {
+    angle: f64,
+    sin: f64,
+    cos: f64,
 }
 
-/// Largest angle increment over a sub-step that [`AttitudeTrig::advanced_to`] takes by
-/// its series (100 rad/s at the default 0.1 ms); a larger one takes libm.
+/// Largest increment over a sub-step that [`Phase::advanced_by_series`] may take (100
+/// rad/s at the default 0.1 ms); a larger one takes libm.
 const MAX_SERIES_INCREMENT: f64 = 1e-2;
 
-impl AttitudeTrig {
+impl Phase {
     /// From libm.
     #[inline(always)]
-    fn of(x: &[f64; N_STATES]) -> Self {
-        let angles = [x[0], x[2], x[4]];
-        let [(s0, c0), (s1, c1), (s2, c2)] = angles.map(f64::sin_cos);
+    fn of(angle: f64) -> Self {
+        let (sin, cos) = angle.sin_cos();
+        Self { angle, sin, cos }
+    }
+
+    /// At `angle`, from these values at a nearby angle: the angle-addition formulas with the
+    /// increment's sine and cosine by their Taylor series (to `d^7` and `d^6`, truncation
+    /// below 1e-17 for `|d| <= 1e-2`): about 20 flops instead of a `sincos` call of ~100
+    /// instructions. Not libm's bits (a few ulps off after ten sub-steps, tested), so only
+    /// for the horizontal rule, which needs no particular bits. The caller checks the
+    /// increment with [`Self::within_series`].
+    #[inline(always)]
+    fn advanced_by_series(&self, angle: f64) -> Self {
+        let d = angle - self.angle;
+        let d2 = d * d;
+        let sin_d =
+            d * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0) * (1.0 - d2 * (1.0 / 42.0))));
+        let cos_d = 1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0)));
         Self {
-            angles,
-            sin: [s0, s1, s2],
-            cos: [c0, c1, c2],
+            angle,
+            sin: self.sin * cos_d + self.cos * sin_d,
+            cos: self.cos * cos_d - self.sin * sin_d,
         }
     }
 
-    /// At `x`, from these values at a nearby state: `cos(phi)`, `cos(theta)` from libm
-    /// (eq. 6's first RK4 stage takes them, so they must be libm's bits), the sines and
-    /// yaw's cosine by the angle-addition formulas with the increment's sine and cosine by
-    /// their Taylor series (to `d^7` and `d^6`: below 1e-17 for `|d| <= 1e-2`).
+    /// Whether `angle` is close enough for [`Self::advanced_by_series`] (a NaN is not).
     #[inline(always)]
-    fn advanced_to(&self, x: &[f64; N_STATES]) -> Self {
-        let angles = [x[0], x[2], x[4]];
-        let delta: [f64; 3] = std::array::from_fn(|i| angles[i] - self.angles[i]);
-        if !delta.iter().all(|d| d.abs() <= MAX_SERIES_INCREMENT) {
-            return Self::of(x);
-        }
-        let series = |d: f64| {
-            let d2 = d * d;
-            let sin = d
-                * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0) * (1.0 - d2 * (1.0 / 42.0))));
-            let cos = 1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0)));
-            (sin, cos)
-        };
-        let (s0, c0) = series(delta[0]);
-        let (s1, c1) = series(delta[1]);
-        let (s2, c2) = series(delta[2]);
+    fn within_series(&self, angle: f64) -> bool {
+        (angle - self.angle).abs() <= MAX_SERIES_INCREMENT
+    }
+}
+
+/// The phases the horizontal rule needs at one state and time: `phi, theta, psi` and the
+/// inertia variation's `omega*t` (the mass rate goes with its cosine).
+#[derive(Clone, Copy, Debug)]
+struct EndPhases {
+    phi: Phase,
+    theta: Phase,
+    psi: Phase,
+    wave: Phase,
+}
+
+impl EndPhases {
+    /// From libm, at state `x` and wave phase `wave`.
+    #[inline(always)]
+    fn of(x: &[f64; N_STATES], wave: f64) -> Self {
         Self {
-            angles,
-            sin: [
-                self.sin[0] * c0 + self.cos[0] * s0,
-                self.sin[1] * c1 + self.cos[1] * s1,
-                self.sin[2] * c2 + self.cos[2] * s2,
-            ],
-            cos: [x[0].cos(), x[2].cos(), self.cos[2] * c2 - self.sin[2] * s2],
+            phi: Phase::of(x[0]),
+            theta: Phase::of(x[2]),
+            psi: Phase::of(x[4]),
+            wave: Phase::of(wave),
+        }
+    }
+
+    /// At `x` and `wave`, from these values at the sub-step's start by
+    /// [`Phase::advanced_by_series`] (all from libm if one increment is too large for it),
+    /// except `cos(phi)` and `cos(theta)`: eq. 6's first RK4 stage of the next sub-step takes
+    /// them, so they are libm's (the same bits as its own `cos` would give).
+    #[inline(always)]
+    fn advanced_to(&self, x: &[f64; N_STATES], wave: f64) -> Self {
+        let near = self.phi.within_series(x[0])
+            && self.theta.within_series(x[2])
+            && self.psi.within_series(x[4])
+            && self.wave.within_series(wave);
+        if !near {
+            return Self::of(x, wave);
+        }
+        let mut phi = self.phi.advanced_by_series(x[0]);
+        let mut theta = self.theta.advanced_by_series(x[2]);
+        phi.cos = x[0].cos();
+        theta.cos = x[2].cos();
+        Self {
+            phi,
+            theta,
+            psi: self.psi.advanced_by_series(x[4]),
+            wave: self.wave.advanced_by_series(wave),
         }
     }
 }
@@ -276,9 +313,8 @@ struct HorizontalEnd {
     /// The time's bits and the side of the onset the values hold for: the end of one
     /// sub-interval is the start of the next only when both agree.
     key: (u64, bool),
-    /// The attitude's sines and cosines there (`cos(phi)`, `cos(theta)` libm's: the next
-    /// sub-step's first RK4 stage of eq. 6 takes them).
-    trig: AttitudeTrig,
+    /// The phases there.
+    phases: EndPhases,
     /// `(x'', y'')` (m/s2).
     accel: [f64; 2],
     /// `(x''', y''')` (m/s3).
@@ -297,20 +333,22 @@ impl HorizontalEnd {
     fn at(
         plant: &Plant,
         x: &[f64; N_STATES],
-        trig: AttitudeTrig,
+        phases: EndPhases,
         t: f64,
         active: bool,
         u4: f64,
         d_ext: &[f64; 4],
         forcing: &mut ForcingCache,
     ) -> Self {
-        let [sin_phi, sin_theta, sin_psi] = trig.sin;
-        let [cos_phi, cos_theta, cos_psi] = trig.cos;
+        let (sin_phi, cos_phi) = (phases.phi.sin, phases.phi.cos);
+        let (sin_theta, cos_theta) = (phases.theta.sin, phases.theta.cos);
+        let (sin_psi, cos_psi) = (phases.psi.sin, phases.psi.cos);
         let f = forcing.at(plant, t, active, d_ext);
         let b4 = f.coefficients.b[3];
         let (rate_phi, rate_theta, rate_psi) = (x[1] + f.d[0], x[3] + f.d[1], x[5] + f.d[2]);
         let specific_thrust = u4 * b4;
-        let specific_thrust_rate = -u4 * plant.mass_rate_at(t) * b4 * b4;
+        let mass_rate = plant.inertia.mass_rate_amplitude(&plant.airframe) * phases.wave.cos;
+        let specific_thrust_rate = -u4 * mass_rate * b4 * b4;
         let nx = cos_phi * sin_theta * cos_psi + sin_phi * sin_psi;
         let ny = cos_phi * sin_theta * sin_psi - sin_phi * cos_psi;
         let dnx = (-sin_phi * sin_theta * cos_psi + cos_phi * sin_psi) * rate_phi
@@ -321,7 +359,7 @@ impl HorizontalEnd {
             + nx * rate_psi;
         Self {
             key: (t.to_bits(), active),
-            trig,
+            phases,
             accel: [nx * specific_thrust, ny * specific_thrust],
             rate: [
                 dnx * specific_thrust + nx * specific_thrust_rate,
@@ -387,7 +425,7 @@ impl Plant {
         let mut carried = HorizontalEnd::at(
             self,
             &x,
-            AttitudeTrig::of(&x),
+            EndPhases::of(&x, self.inertia.omega * t),
             t,
             self.disturbance.is_active(t),
             u[3],
@@ -405,12 +443,13 @@ impl Plant {
             let start = if carried.key == (a.to_bits(), active) {
                 carried
             } else {
-                HorizontalEnd::at(self, x, carried.trig, a, active, u[3], d_ext, forcing)
+                // The same state and time: only the disturbance differs.
+                HorizontalEnd::at(self, x, carried.phases, a, active, u[3], d_ext, forcing)
             };
-            let cosines = (start.trig.cos[0], start.trig.cos[1]);
+            let cosines = (start.phases.phi.cos, start.phases.theta.cos);
             *x = self.one_sided_step_from(x, cosines, a, b, u, d_ext, forcing);
-            let trig = start.trig.advanced_to(x);
-            let end = HorizontalEnd::at(self, x, trig, b, active, u[3], d_ext, forcing);
+            let phases = start.phases.advanced_to(x, self.inertia.omega * b);
+            let end = HorizontalEnd::at(self, x, phases, b, active, u[3], d_ext, forcing);
             let step = b - a;
             for axis in 0..2 {
                 let (p, v) = hermite_translation(
@@ -944,40 +983,43 @@ mod tests {
     }
 
     #[test]
-    fn the_attitude_trig_by_series_follows_libm_over_a_sub_steps_chain() {
+    fn the_phases_by_series_follow_libm_over_a_sub_steps_chain() {
         // Ten sub-steps of one call, increments up to the limit: the series values stay
         // within a few ulps of libm's, cos(phi) and cos(theta) are libm's bits.
         let mut x = [0.0; N_STATES];
-        let (start, rates) = ([0.3, -1.2, 2.9], [9.8e-3, -7e-3, 9.5e-3]);
-        for i in 0..3 {
-            x[2 * i] = start[i];
-        }
+        let (start, rates) = ([0.3, -1.2, 2.9, 5.8], [9.8e-3, -7e-3, 9.5e-3, 1e-4]);
         // Clear of the limit (an increment of 0.31 - 0.3 already rounds above 1e-2).
         assert!(
             rates
                 .iter()
                 .all(|r: &f64| r.abs() < 0.99 * MAX_SERIES_INCREMENT)
         );
-        let mut trig = AttitudeTrig::of(&x);
+        for i in 0..3 {
+            x[2 * i] = start[i];
+        }
+        let mut wave = start[3];
+        let mut phases = EndPhases::of(&x, wave);
+        let each = |p: &EndPhases| [p.phi, p.theta, p.psi, p.wave];
         for _ in 0..10 {
             for i in 0..3 {
                 x[2 * i] += rates[i];
             }
-            trig = trig.advanced_to(&x);
-            let exact = AttitudeTrig::of(&x);
-            for i in 0..3 {
-                assert!((trig.sin[i] - exact.sin[i]).abs() < 2e-15, "sin {i}");
-                assert!((trig.cos[i] - exact.cos[i]).abs() < 2e-15, "cos {i}");
+            wave += rates[3];
+            phases = phases.advanced_to(&x, wave);
+            let exact = EndPhases::of(&x, wave);
+            for (i, (p, e)) in each(&phases).iter().zip(each(&exact)).enumerate() {
+                assert!((p.sin - e.sin).abs() < 2e-15, "sin {i}: {p:?} vs {e:?}");
+                assert!((p.cos - e.cos).abs() < 2e-15, "cos {i}: {p:?} vs {e:?}");
             }
-            assert_eq!(trig.cos[0].to_bits(), x[0].cos().to_bits());
-            assert_eq!(trig.cos[1].to_bits(), x[2].cos().to_bits());
+            assert_eq!(phases.phi.cos.to_bits(), x[0].cos().to_bits());
+            assert_eq!(phases.theta.cos.to_bits(), x[2].cos().to_bits());
         }
-        // A larger increment takes libm for everything.
+        // One larger increment takes libm for all.
         x[4] += 2.0 * MAX_SERIES_INCREMENT;
-        let far = trig.advanced_to(&x);
-        let exact = AttitudeTrig::of(&x);
-        assert_eq!(far.sin.map(f64::to_bits), exact.sin.map(f64::to_bits));
-        assert_eq!(far.cos.map(f64::to_bits), exact.cos.map(f64::to_bits));
+        let far = phases.advanced_to(&x, wave);
+        let exact = EndPhases::of(&x, wave);
+        let bits = |p: &EndPhases| each(p).map(|q| (q.sin.to_bits(), q.cos.to_bits()));
+        assert_eq!(bits(&far), bits(&exact));
     }
 
     /// A tilted, turning flight of the paper's plant (disturbance onset at 6 s, varying
