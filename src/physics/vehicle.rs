@@ -12,6 +12,17 @@
 //! y'' = (cos(phi) sin(theta) sin(psi) - sin(phi) cos(psi)) * U4 / m(t)
 //! ```
 //!
+//! With generalised inputs (the default) `x, y` do not feed back into eq. 6, so they are not
+//! in its RK4: over each sub-step they take the two-point Hermite rule of their acceleration,
+//! from its value and its time derivative at eq. 6's RK4 nodes (exact for a cubic
+//! acceleration; fourth order like RK4, tested against a fine RK4 of all twelve states). A
+//! sub-step's end is the next one's start, so the attitude's sines and cosines are needed at
+//! one state per sub-step, not at four stages; they follow from the start's by the
+//! angle-addition formulas, except `cos(phi)`, `cos(theta)`, which eq. 6's next first stage
+//! takes from libm anyway. With rotor-level actuation the horizontal rows stay in eq. 6's
+//! RK4 stages (there `U4` follows the motor lag within a step, so the rule would need its
+//! rate too).
+//!
 //! Rotor level: within a communication step the commands, and so the target speeds, are
 //! held; the lag `w' = (w_target - w)/tau` then has the exact solution
 //! [`Motor::advance`], which the integrator evaluates at each RK4 stage time (no motor
@@ -392,8 +403,9 @@ impl Plant {
     /// With generalised inputs eq. 6's eight states are integrated by [`Plant::advance`]'s
     /// own step (the same bits) and the horizontal translation, which does not feed back
     /// into them, by the Hermite quadrature of its acceleration over each sub-interval:
-    /// one evaluation of `sin`/`cos` of the attitude per sub-step instead of one per RK4
-    /// stage. With rotor-level actuation the horizontal rows stay in eq. 6's RK4 stages.
+    /// the attitude's trigonometry at one state per sub-step instead of four RK4 stages
+    /// (see the module documentation). With rotor-level actuation the horizontal rows stay
+    /// in eq. 6's RK4 stages.
     pub fn advance_vehicle(
         &self,
         s: &VehicleState,
