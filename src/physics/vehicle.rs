@@ -12,6 +12,17 @@
 //! y'' = (cos(phi) sin(theta) sin(psi) - sin(phi) cos(psi)) * U4 / m(t)
 //! ```
 //!
+//! With generalised inputs (the default) `x, y` do not feed back into eq. 6, so they are not
+//! in its RK4: over each sub-step they take the two-point Hermite rule of their acceleration,
+//! from its value and its time derivative at eq. 6's RK4 nodes (exact for a cubic
+//! acceleration; fourth order like RK4, tested against a fine RK4 of all twelve states). A
+//! sub-step's end is the next one's start, so the attitude's sines and cosines are needed at
+//! one state per sub-step, not at four stages; they follow from the start's by the
+//! angle-addition formulas, except `cos(phi)`, `cos(theta)`, which eq. 6's next first stage
+//! takes from libm anyway. With rotor-level actuation the horizontal rows stay in eq. 6's
+//! RK4 stages (there `U4` follows the motor lag within a step, so the rule would need its
+//! rate too).
+//!
 //! Rotor level: within a communication step the commands, and so the target speeds, are
 //! held; the lag `w' = (w_target - w)/tau` then has the exact solution
 //! [`Motor::advance`], which the integrator evaluates at each RK4 stage time (no motor
@@ -211,11 +222,289 @@ impl InputCache {
     }
 }
 
+/// An angle with its sine and cosine.
+#[derive(Clone, Copy, Debug)]
+struct Phase {
+    angle: f64,
+    sin: f64,
+    cos: f64,
+}
+
+/// Largest increment over a sub-step that [`Phase::advanced_by_series`] may take (100
+/// rad/s at the default 0.1 ms); a larger one takes libm.
+const MAX_SERIES_INCREMENT: f64 = 1e-2;
+
+impl Phase {
+    /// From libm.
+    #[inline(always)]
+    fn of(angle: f64) -> Self {
+        let (sin, cos) = angle.sin_cos();
+        Self { angle, sin, cos }
+    }
+
+    /// At `angle`, from these values at a nearby angle: the angle-addition formulas with the
+    /// increment's sine and cosine by their Taylor series (to `d^7` and `d^6`, truncation
+    /// below 1e-17 for `|d| <= 1e-2`): about 20 flops instead of a `sincos` call of ~100
+    /// instructions. Not libm's bits (a few ulps off after ten sub-steps, tested), so only
+    /// for the horizontal rule, which needs no particular bits. The caller checks the
+    /// increment with [`Self::within_series`].
+    #[inline(always)]
+    fn advanced_by_series(&self, angle: f64) -> Self {
+        let d = angle - self.angle;
+        let d2 = d * d;
+        let sin_d =
+            d * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0) * (1.0 - d2 * (1.0 / 42.0))));
+        let cos_d = 1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0)));
+        Self {
+            angle,
+            sin: self.sin * cos_d + self.cos * sin_d,
+            cos: self.cos * cos_d - self.sin * sin_d,
+        }
+    }
+
+    /// Whether `angle` is close enough for [`Self::advanced_by_series`] (a NaN is not).
+    #[inline(always)]
+    fn within_series(&self, angle: f64) -> bool {
+        (angle - self.angle).abs() <= MAX_SERIES_INCREMENT
+    }
+}
+
+/// The phases the horizontal rule needs at one state and time: `phi, theta, psi` and the
+/// inertia variation's `omega*t` (the mass rate goes with its cosine).
+#[derive(Clone, Copy, Debug)]
+struct EndPhases {
+    phi: Phase,
+    theta: Phase,
+    psi: Phase,
+    wave: Phase,
+}
+
+impl EndPhases {
+    /// From libm, at state `x` and wave phase `wave`.
+    #[inline(always)]
+    fn of(x: &[f64; N_STATES], wave: f64) -> Self {
+        Self {
+            phi: Phase::of(x[0]),
+            theta: Phase::of(x[2]),
+            psi: Phase::of(x[4]),
+            wave: Phase::of(wave),
+        }
+    }
+
+    /// At `x` and `wave`, from these values at the sub-step's start by
+    /// [`Phase::advanced_by_series`] (all from libm if one increment is too large for it),
+    /// except `cos(phi)` and `cos(theta)`: eq. 6's first RK4 stage of the next sub-step takes
+    /// them, so they are libm's (the same bits as its own `cos` would give).
+    #[inline(always)]
+    fn advanced_to(&self, x: &[f64; N_STATES], wave: f64) -> Self {
+        let near = self.phi.within_series(x[0])
+            && self.theta.within_series(x[2])
+            && self.psi.within_series(x[4])
+            && self.wave.within_series(wave);
+        if !near {
+            return Self::of(x, wave);
+        }
+        let mut phi = self.phi.advanced_by_series(x[0]);
+        let mut theta = self.theta.advanced_by_series(x[2]);
+        phi.cos = x[0].cos();
+        theta.cos = x[2].cos();
+        Self {
+            phi,
+            theta,
+            psi: self.psi.advanced_by_series(x[4]),
+            wave: self.wave.advanced_by_series(wave),
+        }
+    }
+}
+
+/// The horizontal acceleration `a = n(phi, theta, psi) * U4/m(t)` and its time derivative
+/// at one end of a sub-interval, on one side of the disturbance onset.
+#[derive(Clone, Copy)]
+struct HorizontalEnd {
+    /// The time's bits and the side of the onset the values hold for: the end of one
+    /// sub-interval is the start of the next only when both agree.
+    key: (u64, bool),
+    /// The phases there.
+    phases: EndPhases,
+    /// `(x'', y'')` (m/s2).
+    accel: [f64; 2],
+    /// `(x''', y''')` (m/s3).
+    rate: [f64; 2],
+}
+
+impl HorizontalEnd {
+    /// The values at time `t` of eq. 6's state `x` with thrust `u4`, on the side `active`.
+    ///
+    /// `a = n * s` with `n = (c_phi s_theta c_psi + s_phi s_psi, c_phi s_theta s_psi - s_phi
+    /// c_psi)` and `s = U4 * b4(t)`; `a' = n' s + n s'`, where `n'` follows from the angle
+    /// derivatives (eq. 6's kinematic rows: rate state plus the mismatched disturbance) and
+    /// `s' = U4 * db4/dt = -U4 * m' * b4^2` (the inertia variation also varies the mass).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn at(
+        plant: &Plant,
+        x: &[f64; N_STATES],
+        phases: EndPhases,
+        t: f64,
+        active: bool,
+        u4: f64,
+        d_ext: &[f64; 4],
+        forcing: &mut ForcingCache,
+    ) -> Self {
+        let (sin_phi, cos_phi) = (phases.phi.sin, phases.phi.cos);
+        let (sin_theta, cos_theta) = (phases.theta.sin, phases.theta.cos);
+        let (sin_psi, cos_psi) = (phases.psi.sin, phases.psi.cos);
+        let f = forcing.at(plant, t, active, d_ext);
+        let b4 = f.coefficients.b[3];
+        let (rate_phi, rate_theta, rate_psi) = (x[1] + f.d[0], x[3] + f.d[1], x[5] + f.d[2]);
+        let specific_thrust = u4 * b4;
+        let mass_rate = plant.inertia.mass_rate_amplitude(&plant.airframe) * phases.wave.cos;
+        let specific_thrust_rate = -u4 * mass_rate * b4 * b4;
+        let nx = cos_phi * sin_theta * cos_psi + sin_phi * sin_psi;
+        let ny = cos_phi * sin_theta * sin_psi - sin_phi * cos_psi;
+        let dnx = (-sin_phi * sin_theta * cos_psi + cos_phi * sin_psi) * rate_phi
+            + cos_phi * cos_theta * cos_psi * rate_theta
+            - ny * rate_psi;
+        let dny = (-sin_phi * sin_theta * sin_psi - cos_phi * cos_psi) * rate_phi
+            + cos_phi * cos_theta * sin_psi * rate_theta
+            + nx * rate_psi;
+        Self {
+            key: (t.to_bits(), active),
+            phases,
+            accel: [nx * specific_thrust, ny * specific_thrust],
+            rate: [
+                dnx * specific_thrust + nx * specific_thrust_rate,
+                dny * specific_thrust + ny * specific_thrust_rate,
+            ],
+        }
+    }
+}
+
+/// Position and velocity after `h` from `p`, `v` under an acceleration known with its rate
+/// at both ends (`a0, r0` at the start, `a1, r1` at the end): the two-point Hermite
+/// (Euler-Maclaurin) quadrature of `v' = a`, `p' = v`, exact for a cubic `a(t)`:
+///
+/// ```text
+/// v1 = v + h (a0 + a1)/2 + h^2 (r0 - r1)/12
+/// p1 = p + h v + h^2 (7 a0 + 3 a1)/20 + h^3 (r0/20 - r1/30)
+/// ```
+#[inline(always)]
+fn hermite_translation(p: f64, v: f64, h: f64, a0: f64, r0: f64, a1: f64, r1: f64) -> (f64, f64) {
+    let v1 = v + h * (0.5 * (a0 + a1) + h * ((r0 - r1) * (1.0 / 12.0)));
+    let p1 = p + h * (v + h * (0.35 * a0 + 0.15 * a1 + h * (0.05 * r0 - r1 * (1.0 / 30.0))));
+    (p1, v1)
+}
+
 impl Plant {
     /// Advance the vehicle from `t` over `h` (> 0, finite) with `drive` and `d_ext` held:
     /// the RK4 sub-steps of [`Plant::advance`], each sub-step split at the disturbance
-    /// onset and at the fault start, with the horizontal translation in the same stages.
+    /// onset and at the fault start.
+    ///
+    /// With generalised inputs eq. 6's eight states are integrated by [`Plant::advance`]'s
+    /// own step (the same bits) and the horizontal translation, which does not feed back
+    /// into them, by the Hermite quadrature of its acceleration over each sub-interval:
+    /// the attitude's trigonometry at one state per sub-step instead of four RK4 stages
+    /// (see the module documentation). With rotor-level actuation the horizontal rows stay
+    /// in eq. 6's RK4 stages.
     pub fn advance_vehicle(
+        &self,
+        s: &VehicleState,
+        t: f64,
+        h: f64,
+        drive: &Drive<'_>,
+        d_ext: &[f64; 4],
+    ) -> VehicleState {
+        match drive {
+            Drive::Generalized(u) => self.advance_generalized(s, t, h, u, d_ext),
+            Drive::Rotors { .. } => self.advance_coupled(s, t, h, drive, d_ext),
+        }
+    }
+
+    /// [`Plant::advance_vehicle`] with generalised inputs: the sub-steps and the onset split
+    /// of [`Plant::advance`], eq. 6 by its RK4 step, `x, y` by [`hermite_translation`].
+    fn advance_generalized(
+        &self,
+        s: &VehicleState,
+        t: f64,
+        h: f64,
+        u: &[f64; 4],
+        d_ext: &[f64; 4],
+    ) -> VehicleState {
+        let n = self.substeps(h);
+        let mut x = s.x;
+        let mut horizontal = s.horizontal;
+        let mut forcing = ForcingCache::default();
+        let mut carried = HorizontalEnd::at(
+            self,
+            &x,
+            EndPhases::of(&x, self.inertia.omega * t),
+            t,
+            self.disturbance.is_active(t),
+            u[3],
+            d_ext,
+            &mut forcing,
+        );
+        let mut piece = |x: &mut [f64; N_STATES],
+                         horizontal: &mut [f64; N_HORIZONTAL],
+                         forcing: &mut ForcingCache,
+                         a: f64,
+                         b: f64| {
+            let active = self.disturbance.is_active(a);
+            // The previous piece's end is this one's start unless the onset lies between
+            // (same time, the other side's disturbance): then the start is evaluated anew.
+            let start = if carried.key == (a.to_bits(), active) {
+                carried
+            } else {
+                // The same state and time: only the disturbance differs.
+                HorizontalEnd::at(self, x, carried.phases, a, active, u[3], d_ext, forcing)
+            };
+            let cosines = (start.phases.phi.cos, start.phases.theta.cos);
+            *x = self.one_sided_step_from(x, cosines, a, b, u, d_ext, forcing);
+            let phases = start.phases.advanced_to(x, self.inertia.omega * b);
+            let end = HorizontalEnd::at(self, x, phases, b, active, u[3], d_ext, forcing);
+            let step = b - a;
+            for axis in 0..2 {
+                let (p, v) = hermite_translation(
+                    horizontal[2 * axis],
+                    horizontal[2 * axis + 1],
+                    step,
+                    start.accel[axis],
+                    start.rate[axis],
+                    end.accel[axis],
+                    end.rate[axis],
+                );
+                horizontal[2 * axis] = p;
+                horizontal[2 * axis + 1] = v;
+            }
+            carried = end;
+        };
+        let mut t_start = t;
+        for j in 1..=n {
+            let t_end = if j == n {
+                t + h
+            } else {
+                t + h * (j as f64 / n as f64)
+            };
+            if self.disturbance.onset_inside(t_start, t_end) {
+                let onset = self.disturbance.onset;
+                piece(&mut x, &mut horizontal, &mut forcing, t_start, onset);
+                piece(&mut x, &mut horizontal, &mut forcing, onset, t_end);
+            } else {
+                piece(&mut x, &mut horizontal, &mut forcing, t_start, t_end);
+            }
+            t_start = t_end;
+        }
+        VehicleState {
+            x,
+            horizontal,
+            w: s.w,
+            attitude: s.attitude,
+        }
+    }
+
+    /// [`Plant::advance_vehicle`] with every state in one RK4 (rotor-level actuation; with
+    /// generalised inputs the reference the Hermite rule is tested against).
+    fn advance_coupled(
         &self,
         s: &VehicleState,
         t: f64,
@@ -293,7 +582,10 @@ impl Plant {
 
     /// The inputs at stage time `tau` of a step that started at `t0` with rotor speeds
     /// `w0`, on the side of the fault start given by `faulty`.
-    #[inline]
+    // Always inlined: the RK4s call it at every stage, and whether LLVM inlines it otherwise
+    // moves with unrelated code in this module (measured per rotor-level step: 40,548 when
+    // it was not inlined, 39,610 inlined).
+    #[inline(always)]
     fn stage_inputs(
         &self,
         drive: &Drive<'_>,
@@ -605,12 +897,33 @@ impl Plant {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::DisturbanceProfile;
     use crate::physics::quadrotor::{State, as_array};
     use crate::physics::rotors::{CommandKind, Layout};
+    use crate::physics::{Airframe, DisturbanceProfile};
 
     fn quiet() -> Plant {
         crate::physics::plant::tests::quiet_plant()
+    }
+
+    /// eq. 6's states of [`Plant::advance_vehicle`] against [`Plant::advance`], bit for bit,
+    /// over steps of varying length from `t0`, some not a multiple of `max_step`.
+    fn assert_paper_bits(plant: &Plant, x0: [f64; N_STATES], u: [f64; 4], t0: f64, steps: usize) {
+        let mut a = State::from_column_slice(&x0);
+        let mut s = VehicleState {
+            x: x0,
+            horizontal: [0.5, 1.0, -0.3, -0.6],
+            ..VehicleState::default()
+        };
+        let d_ext = [0.01, 0.0, -0.02, 0.03];
+        let mut t = t0;
+        for k in 0..steps {
+            let h = [1e-3, 7.3e-4, 2.5e-3][k % 3];
+            a = plant.advance(&a, t, h, &u, &d_ext);
+            s = plant.advance_vehicle(&s, t, h, &Drive::Generalized(u), &d_ext);
+            t += h;
+        }
+        let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(as_array(&a)), bits(&s.x));
     }
 
     #[test]
@@ -623,22 +936,211 @@ mod tests {
             ..Plant::default()
         };
         let x0 = [0.2, -0.1, 0.15, 0.3, -0.4, 0.2, 1.0, -0.5];
-        let mut a = State::from_column_slice(&x0);
-        let mut s = VehicleState {
-            x: x0,
+        assert_paper_bits(&plant, x0, [0.01, -0.02, 0.005, 1.9], 0.0, 40);
+        // The paper's plant through its onset at 6 s, tilted and turning, with the
+        // gyroscopic term: 60 steps from 5.98 s (the onset falls inside a sub-step).
+        let (plant, s, u, _, _) = turning_flight();
+        assert_paper_bits(&plant, s.x, u, 5.98, 60);
+    }
+
+    #[test]
+    fn the_paper_states_keep_their_bits_over_the_papers_twenty_seconds() {
+        // The default plant and examples/plant_steps.rs's workload: 20 000 steps of 1 ms
+        // from rest with hover thrust held, through the onset (the mass varies, so the
+        // plant tilts, turns and falls). Every step's eight states, bit for bit.
+        let plant = Plant::default();
+        let u = [0.0, 0.0, 0.0, plant.airframe.hover_thrust()];
+        let drive = Drive::Generalized(u);
+        let mut a = State::zeros();
+        let mut s = VehicleState::default();
+        for k in 0..20_000 {
+            let t = k as f64 * 1e-3;
+            a = plant.advance(&a, t, 1e-3, &u, &[0.0; 4]);
+            s = plant.advance_vehicle(&s, t, 1e-3, &drive, &[0.0; 4]);
+            let same = (0..N_STATES).all(|i| a[i].to_bits() == s.x[i].to_bits());
+            assert!(same, "step {k}: {:?} vs {:?}", as_array(&a), s.x);
+        }
+        assert!(s.x[0].abs() > 0.1 && s.horizontal[0].abs() > 1.0, "{s:?}");
+    }
+
+    #[test]
+    fn the_hermite_rule_is_exact_for_a_cubic_acceleration() {
+        // a(t) = c0 + c1 s + c2 s^2 + c3 s^3 with s = t - t0: v and p in closed form.
+        let c = [0.7, -2.3, 4.1, -9.5];
+        let (p0, v0) = (1.25, -0.4);
+        let accel = |s: f64| c[0] + s * (c[1] + s * (c[2] + s * c[3]));
+        let rate = |s: f64| c[1] + s * (2.0 * c[2] + s * 3.0 * c[3]);
+        let velocity =
+            |s: f64| v0 + s * (c[0] + s * (c[1] / 2.0 + s * (c[2] / 3.0 + s * c[3] / 4.0)));
+        let position = |s: f64| {
+            p0 + s
+                * (v0 + s * (c[0] / 2.0 + s * (c[1] / 6.0 + s * (c[2] / 12.0 + s * c[3] / 20.0))))
+        };
+        for h in [1e-4, 0.01, 0.3, 1.0] {
+            let (p1, v1) = hermite_translation(p0, v0, h, accel(0.0), rate(0.0), accel(h), rate(h));
+            assert!(
+                (v1 - velocity(h)).abs() < 1e-15 * 8.0,
+                "h {h}: v {v1} vs {}",
+                velocity(h)
+            );
+            assert!(
+                (p1 - position(h)).abs() < 1e-15 * 8.0,
+                "h {h}: p {p1} vs {}",
+                position(h)
+            );
+        }
+        // A quartic is not integrated exactly: the rule is of order four, not higher.
+        let (p1, v1) = hermite_translation(0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 4.0);
+        assert!((v1 - 0.2).abs() > 1e-3 && (p1 - 1.0 / 30.0).abs() > 1e-4);
+    }
+
+    #[test]
+    fn the_phases_by_series_follow_libm_over_a_sub_steps_chain() {
+        // Ten sub-steps of one call, increments up to the limit: the series values stay
+        // within a few ulps of libm's, cos(phi) and cos(theta) are libm's bits.
+        let mut x = [0.0; N_STATES];
+        let (start, rates) = ([0.3, -1.2, 2.9, 5.8], [9.8e-3, -7e-3, 9.5e-3, 1e-4]);
+        // Clear of the limit (an increment of 0.31 - 0.3 already rounds above 1e-2).
+        assert!(
+            rates
+                .iter()
+                .all(|r: &f64| r.abs() < 0.99 * MAX_SERIES_INCREMENT)
+        );
+        for i in 0..3 {
+            x[2 * i] = start[i];
+        }
+        let mut wave = start[3];
+        let mut phases = EndPhases::of(&x, wave);
+        let each = |p: &EndPhases| [p.phi, p.theta, p.psi, p.wave];
+        for _ in 0..10 {
+            for i in 0..3 {
+                x[2 * i] += rates[i];
+            }
+            wave += rates[3];
+            phases = phases.advanced_to(&x, wave);
+            let exact = EndPhases::of(&x, wave);
+            for (i, (p, e)) in each(&phases).iter().zip(each(&exact)).enumerate() {
+                assert!((p.sin - e.sin).abs() < 2e-15, "sin {i}: {p:?} vs {e:?}");
+                assert!((p.cos - e.cos).abs() < 2e-15, "cos {i}: {p:?} vs {e:?}");
+            }
+            assert_eq!(phases.phi.cos.to_bits(), x[0].cos().to_bits());
+            assert_eq!(phases.theta.cos.to_bits(), x[2].cos().to_bits());
+        }
+        // One larger increment takes libm for all.
+        x[4] += 2.0 * MAX_SERIES_INCREMENT;
+        let far = phases.advanced_to(&x, wave);
+        let exact = EndPhases::of(&x, wave);
+        let bits = |p: &EndPhases| each(p).map(|q| (q.sin.to_bits(), q.cos.to_bits()));
+        assert_eq!(bits(&far), bits(&exact));
+    }
+
+    /// A tilted, turning flight of the paper's plant (disturbance onset at 6 s, varying
+    /// inertia and mass, gyroscopic term), started at `t0 = 5.75 s`: steps of 0.73 ms, so
+    /// that the onset falls strictly inside a sub-step.
+    fn turning_flight() -> (Plant, VehicleState, [f64; 4], f64, f64) {
+        let plant = Plant {
+            airframe: Airframe {
+                omega_r: 40.0,
+                ..Airframe::default()
+            },
+            ..Plant::default()
+        };
+        let s = VehicleState {
+            x: [0.3, 0.5, -0.2, 0.8, 0.5, 2.0, 1.0, 0.0],
+            horizontal: [0.5, 1.0, -0.3, -0.6],
             ..VehicleState::default()
         };
-        let u = [0.01, -0.02, 0.005, 1.9];
-        let d_ext = [0.01, 0.0, -0.02, 0.03];
-        let mut t = 0.0;
-        for k in 0..40 {
-            let h = [1e-3, 7.3e-4, 2.5e-3][k % 3];
-            a = plant.advance(&a, t, h, &u, &d_ext);
-            s = plant.advance_vehicle(&s, t, h, &Drive::Generalized(u), &d_ext);
-            t += h;
+        (plant, s, [2e-3, -1e-3, 3e-3, 2.0], 5.75, 7.3e-4)
+    }
+
+    fn run_flight(
+        plant: &Plant,
+        s: &VehicleState,
+        u: &[f64; 4],
+        t0: f64,
+        step: f64,
+        steps: usize,
+        advance: impl Fn(&Plant, &VehicleState, f64, f64, &Drive<'_>, &[f64; 4]) -> VehicleState,
+    ) -> Vec<VehicleState> {
+        let d_ext = [0.01, -0.02, 0.03, 0.0];
+        let mut out = vec![*s];
+        for k in 0..steps {
+            let last = *out.last().unwrap();
+            out.push(advance(
+                plant,
+                &last,
+                t0 + k as f64 * step,
+                step,
+                &Drive::Generalized(*u),
+                &d_ext,
+            ));
         }
-        let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
-        assert_eq!(bits(as_array(&a)), bits(&s.x));
+        out
+    }
+
+    /// The horizontal states of `a` minus those of `b`, largest magnitude.
+    fn horizontal_error(a: &VehicleState, b: &VehicleState) -> f64 {
+        (0..N_HORIZONTAL)
+            .map(|i| (a.horizontal[i] - b.horizontal[i]).abs())
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn the_horizontal_states_match_a_fine_coupled_rk4_through_the_onset() {
+        // Reference: every state in one RK4 (the integration before the Hermite rule) at
+        // 1 us, 100 times finer than the default. Extrapolating the coarse-step errors of
+        // the next test by h^4, both schemes' truncation errors at the default 0.1 ms are
+        // about 1e-16 here, so what remains is rounding: about eps * |v| = 4e-16 per sub-step
+        // on the reference's 3.65e5 sub-steps, a random walk of about 3e-13 (6e-14 measured).
+        // A mistake in the rule's rate terms would show as an h^2 error of about 1e-9.
+        let (plant, s, u, t0, step) = turning_flight();
+        let fine = Plant {
+            max_step: 1e-6,
+            ..plant
+        };
+        let hermite = run_flight(&plant, &s, &u, t0, step, 500, Plant::advance_vehicle);
+        let reference = run_flight(&fine, &s, &u, t0, step, 500, Plant::advance_coupled);
+        let worst = hermite
+            .iter()
+            .zip(&reference)
+            .map(|(a, b)| horizontal_error(a, b))
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-12, "largest difference {worst:e}");
+        // The flight does tilt and turn: the horizontal speed and the yaw change by O(1).
+        let (first, last) = (&hermite[0], &hermite[500]);
+        assert!((last.horizontal[1] - first.horizontal[1]).abs() > 0.5);
+        assert!((last.x[4] - first.x[4]).abs() > 0.5);
+    }
+
+    #[test]
+    fn the_horizontal_states_converge_with_order_four() {
+        // One call over 0.4 s through the onset, sub-steps of horizon/40 and horizon/80
+        // against horizon/12800: the rule and eq. 6's RK4 nodes are both of order four.
+        let (plant, s, u, t0, _) = turning_flight();
+        let horizon = 0.4;
+        let drive = Drive::Generalized(u);
+        let d_ext = [0.01, -0.02, 0.03, 0.0];
+        let reference = Plant {
+            max_step: horizon / 12800.0,
+            ..plant
+        }
+        .advance_coupled(&s, t0, horizon, &drive, &d_ext);
+        let err = |n: f64| {
+            let coarse = Plant {
+                max_step: horizon / n,
+                ..plant
+            };
+            horizontal_error(
+                &coarse.advance_vehicle(&s, t0, horizon, &drive, &d_ext),
+                &reference,
+            )
+        };
+        let (coarse, fine) = (err(40.0), err(80.0));
+        let ratio = coarse / fine;
+        assert!(
+            (13.0..19.0).contains(&ratio),
+            "error ratio {ratio} ({coarse:e} / {fine:e})"
+        );
     }
 
     #[test]
