@@ -68,6 +68,10 @@ pub const RESIDUAL_LIMIT: f64 = 1e3;
 /// estimate is held as an additive disturbance rather than divided by a vanishing thrust.
 pub const MATCHED_THRUST_SCALE_MIN: f64 = 0.1;
 
+/// How far (relative to the hover thrust) the thrust the attitude's matched estimate is
+/// taken at may run ahead of the thrust applied over the last step.
+pub const MATCHED_THRUST_BAND: f64 = 0.02;
+
 /// Relative tolerance when a requested time is matched with the controller's time.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
@@ -588,16 +592,23 @@ impl NdoSmc {
     }
 
     /// The factors by which the stored matched estimate is scaled at the collective thrust
-    /// `thrust` (N): for roll, pitch and yaw `thrust` relative to the nominal hover thrust
-    /// (at least [`MATCHED_THRUST_SCALE_MIN`]), for the altitude 1.
+    /// `thrust` (N, at most the actuators' largest): for roll and pitch `thrust` relative to
+    /// the nominal hover thrust (at least [`MATCHED_THRUST_SCALE_MIN`]), for yaw and the
+    /// altitude 1.
     fn matched_scales(&self, thrust: f64) -> [f64; 4] {
-        let relative = thrust / self.config.airframe.hover_thrust();
+        // No more than the actuators give: a law asking for more (a vehicle too heavy for
+        // its rotors) must not scale the cancellation up with what is not applied.
+        let relative = thrust.min(self.config.thrust_max) / self.config.airframe.hover_thrust();
         let attitude = if relative.is_finite() {
             relative.max(MATCHED_THRUST_SCALE_MIN)
         } else {
             1.0
         };
-        [attitude, attitude, attitude, 1.0]
+        // Roll and pitch: a weak rotor's or an offset's moment is a fraction of the thrust.
+        // Yaw stays additive: the rotors' drag torque does not follow the collective thrust
+        // that way, and scaled it drifted the 2x-heavy vehicle, saturated in thrust, by
+        // radians (measured).
+        [attitude, attitude, 1.0, 1.0]
     }
 
     /// The matched-disturbance estimate at the collective thrust `thrust` (N) (0 outside
@@ -958,9 +969,17 @@ impl NdoSmc {
         // commands now (see `matched_at`), so that the cancellation of a weak rotor goes
         // through the actuators together with the thrust it follows; the altitude channel's
         // does not depend on it, so a first pass gives that thrust.
-        let mut law = self.actual_system_law(&x, target, &d_hat, self.held_u[3])?;
+        let held = self.held_u[3];
+        let mut law = self.actual_system_law(&x, target, &d_hat, held)?;
         if config.mode == Mode::Ndosmc {
-            law = self.actual_system_law(&x, target, &d_hat, law.u[3])?;
+            // Within 2 % of the hover thrust of what was applied: the slow changes of the
+            // thrust (a varying mass, a climb) are followed at once, a sudden one (the
+            // disturbance's onset at a 10 ms step) does not drive the attitude's
+            // cancellation ahead of the rotors (unbounded, the roll peak of the 10 ms,
+            // latency 2, half-mass-and-inertia point was 0.78 rad; with the band 0.34).
+            let band = MATCHED_THRUST_BAND * config.airframe.hover_thrust();
+            let thrust = held + (law.u[3] - held).clamp(-band, band);
+            law = self.actual_system_law(&x, target, &d_hat, thrust)?;
         }
         let LawOutput { u, delta, gain } = law;
         if !u

@@ -1045,11 +1045,13 @@ class NdoSmcModel:
         return scale * lam * delta + switching
 
     def _matched_scales(self, thrust: float) -> np.ndarray:
-        """Roll, pitch and yaw's matched estimate is held per unit of the collective thrust
-        relative to the hover thrust (at least MATCHED_THRUST_SCALE_MIN); altitude's is 1."""
+        """Roll and pitch's matched estimate is held per unit of the collective thrust relative
+        to the hover thrust (at least MATCHED_THRUST_SCALE_MIN); yaw's and altitude's are
+        additive."""
+        # (the FMU caps the thrust at the rotors' largest; generalised outputs have none)
         relative = thrust / (self.cfg.airframe.m * self.cfg.airframe.g)
         attitude = max(relative, MATCHED_THRUST_SCALE_MIN) if math.isfinite(relative) else 1.0
-        return np.array([attitude, attitude, attitude, 1.0])
+        return np.array([attitude, attitude, 1.0, 1.0])
 
     def _matched_at(self, thrust: float) -> np.ndarray:
         if self.cfg.mode != "ndosmc":
@@ -1073,9 +1075,12 @@ class NdoSmcModel:
             position, rate, accel = xn[0::2], xn[1::2], gain_n * u_n + drift_n
         # the attitude channels' matched estimate is taken at the thrust the law commands: a
         # first pass gives it (the altitude channel does not depend on it)
-        u, delta, k = self._law(x, xs, drift, gain, position, rate, accel, d_hat, self.held_u[3])
+        held = float(self.held_u[3])
+        u, delta, k = self._law(x, xs, drift, gain, position, rate, accel, d_hat, held)
         if cfg.mode == "ndosmc":
-            u, delta, k = self._law(x, xs, drift, gain, position, rate, accel, d_hat, u[3])
+            band = MATCHED_THRUST_BAND * (cfg.airframe.m * cfg.airframe.g)
+            thrust = held + min(max(float(u[3]) - held, -band), band)
+            u, delta, k = self._law(x, xs, drift, gain, position, rate, accel, d_hat, thrust)
         if not (np.all(np.isfinite(u)) and np.all(np.isfinite(delta)) and np.all(np.isfinite(k))):
             raise ValueError("non-finite value in control output")
         return ControlOutput(u, d_hat, ref[0], self.nominal, s, delta, k, age)
@@ -1134,6 +1139,7 @@ _ZEROS4 = np.zeros(4)
 ESTIMATE_LIMIT = 100.0
 RESIDUAL_LIMIT = 1e3
 MATCHED_THRUST_SCALE_MIN = 0.1
+MATCHED_THRUST_BAND = 0.02
 
 
 def _filtered(before: np.ndarray, blend: float, target: np.ndarray, limit: float) -> np.ndarray:
