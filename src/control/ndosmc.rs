@@ -68,6 +68,12 @@ pub const RESIDUAL_LIMIT: f64 = 1e3;
 /// estimate is held as an additive disturbance rather than divided by a vanishing thrust.
 pub const MATCHED_THRUST_SCALE_MIN: f64 = 0.1;
 
+/// The largest collective thrust, relative to the nominal hover thrust, by which the
+/// attitude's matched estimate is scaled: no rotorcraft has a thrust-to-weight ratio above
+/// it, and with generalised outputs (no rotor limit) an implausible command must not scale
+/// the cancellation without bound (it did: U of 1e6 N on open-loop noise).
+pub const MATCHED_THRUST_SCALE_MAX: f64 = 5.0;
+
 /// How far (relative to the hover thrust) the thrust the attitude's matched estimate is
 /// taken at may run ahead of the thrust applied over the last step.
 pub const MATCHED_THRUST_BAND: f64 = 0.02;
@@ -600,7 +606,7 @@ impl NdoSmc {
         // its rotors) must not scale the cancellation up with what is not applied.
         let relative = thrust.min(self.config.thrust_max) / self.config.airframe.hover_thrust();
         let attitude = if relative.is_finite() {
-            relative.max(MATCHED_THRUST_SCALE_MIN)
+            relative.clamp(MATCHED_THRUST_SCALE_MIN, MATCHED_THRUST_SCALE_MAX)
         } else {
             1.0
         };

@@ -6,7 +6,14 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from ndosmc_sim.envelope import EnvelopeConfig, _points, run_envelope, worst_case, write_outputs
+from ndosmc_sim.envelope import (
+    EnvelopeConfig,
+    _points,
+    criteria,
+    run_envelope,
+    worst_case,
+    write_outputs,
+)
 
 
 def test_the_grid_is_the_product_of_its_axes() -> None:
@@ -45,3 +52,38 @@ def test_a_small_envelope_writes_one_row_per_point_and_the_worst_case(
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["worst_case"]["ndosmc"]["points"] == 4
     assert (tmp_path / "envelope.csv").read_text().count("\n") == 1 + 4
+
+
+def test_the_noisy_pass_judges_noise_bars_and_activity_against_the_pid(
+    dist_paths: dict[str, Path], tmp_path: Path
+) -> None:
+    config = EnvelopeConfig(
+        modes=("ndosmc", "pid"),
+        scenarios=("paper",),
+        orders=("gauss-seidel",),
+        steps=(5e-3,),
+        latencies=(0,),
+        mass_factors=(1.0,),
+        inertia_factors=(1.0,),
+        noise_seeds=(1, 2),
+        stop=2.0,
+        plant_fmu=str(dist_paths["plant"]),
+        controller_fmu=str(dist_paths["controller"]),
+    )
+    result = run_envelope(config, n_workers=1)
+    assert len(result.rows) == 2 * 2  # modes x seeds
+    assert {r["seed"] for r in result.rows} == {1, 2}
+    for row in result.rows:
+        assert row["status"] == "ok", row["error"]
+        assert row["command_activity"] > 0.0
+        assert all(row[f"{c}_rms_last_5s"] > 0.0 for c in ("phi", "theta", "psi", "z"))
+    bars = criteria(result.rows)
+    assert set(bars["ndosmc"]) >= {
+        "noisy_stable",
+        "noisy_rms_3_sigma",
+        "noisy_saturation_below_1pct",
+        "worst_activity_over_pid",
+    }
+    assert bars["ndosmc"]["noisy_stable"]["points"] == 2
+    write_outputs(result, tmp_path)
+    assert "activity of ndosmc over the PID" in (tmp_path / "envelope.md").read_text("utf-8")

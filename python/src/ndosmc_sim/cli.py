@@ -48,9 +48,14 @@ def _cmd_paper(args: argparse.Namespace) -> int:
 
 
 def _cmd_envelope(args: argparse.Namespace) -> int:
-    from ndosmc_sim.envelope import EnvelopeConfig, run_envelope, write_outputs
+    from ndosmc_sim.envelope import NOISE_SEEDS, EnvelopeConfig, run_envelope, write_outputs
 
-    config = EnvelopeConfig(stop=args.stop, plant_fmu=args.plant, controller_fmu=args.controller)
+    config = EnvelopeConfig(
+        stop=args.stop,
+        plant_fmu=args.plant,
+        controller_fmu=args.controller,
+        noise_seeds=NOISE_SEEDS if args.noise else (),
+    )
     if args.small:
         # The CI subset: one point per order at the ideal rate, nominal airframe.
         config = dataclasses.replace(
@@ -294,6 +299,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--stop", type=float, default=20.0, help="stop time of each flight (s)")
     p.add_argument("--workers", type=int, default=None, help="Dask workers (default: cores)")
     p.add_argument("--small", action="store_true", help="a small subset of the grid")
+    p.add_argument(
+        "--noise", action="store_true", help="the second pass: sensor noise, three seeds"
+    )
     p.add_argument("--plant", default=None, help="plant FMU (default dist/Quadrotor.fmu)")
     p.add_argument("--controller", default=None, help="controller FMU")
     p.set_defaults(func=_cmd_envelope)

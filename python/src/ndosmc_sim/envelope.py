@@ -38,6 +38,16 @@ THRUST_TO_WEIGHT = 2.5
 MOTOR_LAG = (0.02, 0.04)
 CHANNELS = ("phi", "theta", "psi", "z")
 TAKEOFF_HEIGHT = 2.0
+#: The second pass's sensor noise (the plant's sigma per signal group) and seeds.
+NOISE = {
+    "noise_angles": 1e-3,
+    "noise_rates": 3e-3,
+    "noise_position": 1e-2,
+    "noise_velocity": 3e-2,
+}
+NOISE_SEEDS = (1, 2, 3)
+#: The sigma of each channel's position signal, for the noisy pass's RMS bar (3 sigma).
+CHANNEL_SIGMA = {"phi": 1e-3, "theta": 1e-3, "psi": 1e-3, "z": 1e-2}
 
 
 @dataclass(frozen=True)
@@ -52,6 +62,8 @@ class EnvelopeConfig:
     inertia_factors: tuple[float, ...] = INERTIA_FACTORS
     scenarios: tuple[str, ...] = SCENARIOS
     stop: float = 20.0
+    #: noise seeds of the second pass (empty: the deterministic envelope)
+    noise_seeds: tuple[int, ...] = ()
     plant_fmu: str | None = None
     controller_fmu: str | None = None
     #: controller parameters set at every point (on top of the grid's)
@@ -67,6 +79,7 @@ def _points(config: EnvelopeConfig) -> list[dict[str, Any]]:
         config.latencies,
         config.mass_factors,
         config.inertia_factors,
+        config.noise_seeds or (None,),
     )
     return [
         {
@@ -81,8 +94,9 @@ def _points(config: EnvelopeConfig) -> list[dict[str, Any]]:
             "plant_fmu": config.plant_fmu,
             "controller_fmu": config.controller_fmu,
             "controller_extra": dict(config.extra),
+            "seed": seed,
         }
-        for mode, scenario, order, step, latency, mass, inertia in grid
+        for mode, scenario, order, step, latency, mass, inertia, seed in grid
     ]
 
 
@@ -118,6 +132,8 @@ def _parameters(point: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, Any
         # A 2 m step set-point from the ground, attitude held level, no disturbance.
         plant.update({"dist_enabled": False})
         controller.update({"use_external_reference": True, "z_ref_ext": TAKEOFF_HEIGHT})
+    if point.get("seed") is not None:
+        plant.update({**NOISE, "noise_seed": int(point["seed"])})
     # Controller parameters the whole grid shares (e.g. a candidate tuning).
     controller.update(point.get("controller_extra") or {})
     return plant, controller, float(p["thrust_factor"]) * w_max * w_max
@@ -135,9 +151,15 @@ def run_point(point: Mapping[str, Any]) -> dict[str, Any]:
         k: point[k]
         for k in ("mode", "scenario", "order", "step", "latency", "mass_factor", "inertia_factor")
     }
+    if point.get("seed") is not None:
+        row["seed"] = point["seed"]
     t0 = time.perf_counter()
     plant, controller, f_max = _parameters(point)
-    record = [*(f"true_{c}" for c in CHANNELS), *ROTOR_COMMANDS]
+    record = [
+        *(f"true_{c}" for c in CHANNELS),
+        *(f"{c}_ref" for c in CHANNELS),
+        *ROTOR_COMMANDS,
+    ]
     try:
         with ClosedLoopMaster(point["plant_fmu"], point["controller_fmu"]) as master:
             res = master.run(
@@ -169,6 +191,15 @@ def run_point(point: Mapping[str, Any]) -> dict[str, Any]:
         cmds = np.column_stack([res[n] for n in ROTOR_COMMANDS])
         at_limit = np.any((cmds <= 1e-9) | (cmds >= f_max * (1 - 1e-9)), axis=1)
         row["saturated_fraction"] = float(np.mean(at_limit))
+        after_first_second = res.time >= res.time[0] + 1.0
+        row["saturated_fraction_after_1s"] = float(np.mean(at_limit[after_first_second]))
+        # Actuator activity: total variation of the rotor commands per second.
+        span = float(res.time[-1] - res.time[0])
+        row["command_activity"] = float(np.sum(np.abs(np.diff(cmds, axis=0))) / span)
+        last = res.time >= res.time[-1] - 5.0
+        for c in CHANNELS:
+            error = (res[f"true_{c}"] - res[f"{c}_ref"])[last]
+            row[f"{c}_rms_last_5s"] = float(np.sqrt(np.mean(error**2)))
         row["commands_within_limits"] = bool(
             np.all(cmds >= -1e-12) and np.all(cmds <= f_max * (1 + 1e-9))
         )
@@ -273,7 +304,33 @@ def point_verdicts(row: Mapping[str, Any]) -> dict[str, bool]:
             and _figure(row, "takeoff_overshoot") <= TAKEOFF_WITHIN[2]
         )
     v["within_limits"] = ok and bool(row.get("commands_within_limits", False))
+    if row.get("seed") not in (None, ""):
+        # The noisy pass's bars: stable, RMS of the last 5 s within 3 sigma per channel,
+        # rotors saturated in under 1 % of the steps after the first second.
+        noisy = {f"noisy_{k}": met for k, met in v.items() if k in ("stable", "within_limits")}
+        noisy["noisy_rms_3_sigma"] = ok and all(
+            _figure(row, f"{c}_rms_last_5s") <= 3.0 * CHANNEL_SIGMA[c] for c in CHANNELS
+        )
+        noisy["noisy_saturation_below_1pct"] = ok and (
+            _figure(row, "saturated_fraction_after_1s") < 0.01
+        )
+        return noisy
     return v
+
+
+def activity_ratios(rows: Sequence[Mapping[str, Any]], mode: str) -> list[float]:
+    """Per noisy point flown by ``mode`` and by the PID baseline: ``mode``'s actuator
+    activity over the PID's (issue 9's bar: at most 2)."""
+    key = ("scenario", "order", "step", "latency", "mass_factor", "inertia_factor", "seed")
+    pid = {tuple(str(r[k]) for k in key): r for r in rows if r["mode"] == "pid"}
+    out = []
+    for r in rows:
+        if r["mode"] != mode or r.get("seed") in (None, ""):
+            continue
+        other = pid.get(tuple(str(r[k]) for k in key))
+        if other is not None:
+            out.append(_figure(r, "command_activity") / _figure(other, "command_activity"))
+    return out
 
 
 def criteria(rows: Sequence[Mapping[str, Any]]) -> dict[str, dict[str, Any]]:
@@ -300,8 +357,15 @@ def criteria(rows: Sequence[Mapping[str, Any]]) -> dict[str, dict[str, Any]]:
                             )
                         }
                     )
-        steady = [_steady(r) for r in rows if r["mode"] == mode and r["scenario"] == "paper"]
+        steady = [
+            _steady(r)
+            for r in rows
+            if r["mode"] == mode and r["scenario"] == "paper" and r.get("seed") in (None, "")
+        ]
         bars["worst_paper_steady_state"] = max(steady) if steady else None
+        ratios = activity_ratios(rows, mode)
+        if ratios and mode != "pid":
+            bars["worst_activity_over_pid"] = max(ratios)
         out[mode] = bars
     return out
 
@@ -366,7 +430,17 @@ def write_outputs(result: EnvelopeResult, out_dir: str | Path) -> list[Path]:
             lines.append(
                 f"| {mode} | {bar} | {b['met']} / {b['points']} | {_missed_summary(b['missed'])} |"
             )
-    worst = {m: b["worst_paper_steady_state"] for m, b in summary["criteria"].items()}
+    worst = {
+        m: b["worst_paper_steady_state"]
+        for m, b in summary["criteria"].items()
+        if b["worst_paper_steady_state"] is not None
+    }
+    for m, b in summary["criteria"].items():
+        if "worst_activity_over_pid" in b:
+            lines.append(
+                f"\nWorst actuator activity of {m} over the PID baseline's (noisy pass): "
+                f"{b['worst_activity_over_pid']:.3g}"
+            )
     lines += [
         "",
         "Worst steady-state error of the paper scenario per mode: "

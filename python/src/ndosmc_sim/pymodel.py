@@ -1050,7 +1050,11 @@ class NdoSmcModel:
         additive."""
         # (the FMU caps the thrust at the rotors' largest; generalised outputs have none)
         relative = thrust / (self.cfg.airframe.m * self.cfg.airframe.g)
-        attitude = max(relative, MATCHED_THRUST_SCALE_MIN) if math.isfinite(relative) else 1.0
+        attitude = (
+            min(max(relative, MATCHED_THRUST_SCALE_MIN), MATCHED_THRUST_SCALE_MAX)
+            if math.isfinite(relative)
+            else 1.0
+        )
         return np.array([attitude, attitude, 1.0, 1.0])
 
     def _matched_at(self, thrust: float) -> np.ndarray:
@@ -1139,6 +1143,7 @@ _ZEROS4 = np.zeros(4)
 ESTIMATE_LIMIT = 100.0
 RESIDUAL_LIMIT = 1e3
 MATCHED_THRUST_SCALE_MIN = 0.1
+MATCHED_THRUST_SCALE_MAX = 5.0
 MATCHED_THRUST_BAND = 0.02
 
 
