@@ -673,15 +673,21 @@ impl NdoSmc {
         // The law is evaluated at the master's time, as the step will be (the two may
         // differ by rounding within the tolerance).
         if take_in || t.to_bits() != self.time.to_bits() {
-            let mut view = self.clone();
-            view.time = t;
-            if take_in {
-                view.observe()?;
-            }
-            view.compute_output()
+            self.clone().into_output(t)
         } else {
             self.compute_output()
         }
+    }
+
+    /// [`Self::output`] on a controller that is a copy anyway (a view the caller made to
+    /// hand it inputs): the measurement is taken in on `self` itself, not on a second copy.
+    pub fn into_output(mut self, t: f64) -> Result<ControlOutput, ControlError> {
+        self.check_time(t)?;
+        self.time = t;
+        if self.output_reads_measurement() {
+            self.observe()?;
+        }
+        self.compute_output()
     }
 
     /// Advances from `t` (the current time) over `h` with `applied` held over the step
@@ -1457,17 +1463,7 @@ mod tests {
         // variation), the one-step prediction with the applied command is the plant's
         // double integrator: the predicted state equals the true one to the integrator's
         // error.
-        let plant = Plant {
-            disturbance: crate::physics::DisturbanceProfile {
-                enabled: false,
-                ..Default::default()
-            },
-            inertia: crate::physics::InertiaVariation {
-                enabled: false,
-                ..Default::default()
-            },
-            ..Plant::default()
-        };
+        let plant = crate::physics::plant::tests::quiet_plant();
         let mut c = started();
         let mut x = hover_state();
         c.set_measurement(&x);

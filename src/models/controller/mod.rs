@@ -172,17 +172,15 @@ impl ControllerFmu {
             .controller
             .as_ref()
             .ok_or_else(|| "the controller is not initialized".to_string())?;
-        let law = |c: &NdoSmc| {
-            c.output(time)
-                .map_err(|e| format!("cannot compute the control at t = {time} s: {e}"))
-        };
         let output = if controller.output_reads_measurement() {
+            // One copy, handed the inputs and taking the measurement in itself.
             let mut view = controller.clone();
             self.push_inputs(&mut view)?;
-            law(&view)?
+            view.into_output(time)
         } else {
-            law(controller)?
-        };
+            controller.output(time)
+        }
+        .map_err(|e| format!("cannot compute the control at t = {time} s: {e}"))?;
         Ok(self.actuate(output))
     }
 
