@@ -1,7 +1,7 @@
 use super::rig::LinearLoop;
 use super::*;
+use crate::physics::Plant;
 use crate::physics::quadrotor::from_array;
-use crate::physics::{DisturbanceProfile, InertiaVariation, Plant};
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
@@ -18,17 +18,10 @@ fn hover_reference() -> ReferenceSample {
 }
 
 fn quiet_plant() -> Plant {
+    // One sub-step per communication step: the tests' steps are small enough.
     Plant {
-        disturbance: DisturbanceProfile {
-            enabled: false,
-            ..DisturbanceProfile::default()
-        },
-        inertia: InertiaVariation {
-            enabled: false,
-            ..InertiaVariation::default()
-        },
         max_step: 1.0,
-        ..Plant::default()
+        ..crate::physics::plant::tests::quiet_plant()
     }
 }
 
