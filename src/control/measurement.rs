@@ -2,7 +2,8 @@
 //! velocity in body axes) turned into eq. 6's state `[phi, dphi, theta, dtheta, psi, dpsi,
 //! z, dz]`, in the axes of the measurement (the FMU flips NED/FRD to z up afterwards).
 //!
-//! ZYX Euler angles and the exact kinematics, valid in both frame conventions (each is
+//! ZYX Euler angles (nalgebra's) and the exact kinematics
+//! ([`euler_rates_from_body_rates`], the plant's), valid in both frame conventions (each is
 //! right-handed with the same axis order):
 //!
 //! ```text
@@ -12,7 +13,10 @@
 //! dz     = -sin(theta) u + sin(phi) cos(theta) v + cos(phi) cos(theta) w   (R's third row)
 //! ```
 
+use nalgebra::{Quaternion, Rotation3, UnitQuaternion, Vector3};
+
 use super::modes::{AttitudeInput, RateInput, VelocityInput};
+use crate::physics::rigid_body::euler_rates_from_body_rates;
 
 /// The raw sensor inputs besides eq. 6's own.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -74,35 +78,28 @@ pub fn eq6_state(
     let mut x = *euler_state;
     if kinds.attitude == AttitudeInput::Quaternion {
         let [w, qx, qy, qz] = sensors.quaternion;
-        let norm = (w * w + qx * qx + qy * qy + qz * qz).sqrt();
+        let q = Quaternion::new(w, qx, qy, qz);
+        let norm = q.norm();
         if !(norm.is_finite() && (norm - 1.0).abs() <= QUATERNION_NORM_TOLERANCE) {
             return Err(format!(
                 "the attitude quaternion has norm {norm}, not 1 (within {QUATERNION_NORM_TOLERANCE})"
             ));
         }
-        let (w, qx, qy, qz) = (w / norm, qx / norm, qy / norm, qz / norm);
-        x[0] = (2.0 * (w * qx + qy * qz)).atan2(1.0 - 2.0 * (qx * qx + qy * qy));
-        x[2] = (2.0 * (w * qy - qz * qx)).clamp(-1.0, 1.0).asin();
-        x[4] = (2.0 * (w * qz + qx * qy)).atan2(1.0 - 2.0 * (qy * qy + qz * qz));
+        (x[0], x[2], x[4]) = UnitQuaternion::from_quaternion(q).euler_angles();
     }
-    let (sin_phi, cos_phi) = x[0].sin_cos();
-    let (sin_theta, cos_theta) = x[2].sin_cos();
     if kinds.rate == RateInput::BodyRates {
-        if cos_theta.abs() < MIN_COS_PITCH {
+        if x[2].cos().abs() < MIN_COS_PITCH {
             return Err(format!(
                 "pitch {} rad is too close to 90 degrees for Euler-angle rates from body rates",
                 x[2]
             ));
         }
-        let [p, q, r] = sensors.body_rate;
-        let turn = q * sin_phi + r * cos_phi;
-        x[1] = p + turn * sin_theta / cos_theta;
-        x[3] = q * cos_phi - r * sin_phi;
-        x[5] = turn / cos_theta;
+        let rates = euler_rates_from_body_rates(x[0], x[2], &Vector3::from(sensors.body_rate));
+        (x[1], x[3], x[5]) = (rates[0], rates[1], rates[2]);
     }
     if kinds.velocity == VelocityInput::Body {
-        let [u, v, w] = sensors.body_velocity;
-        x[7] = -sin_theta * u + sin_phi * cos_theta * v + cos_phi * cos_theta * w;
+        let attitude = Rotation3::from_euler_angles(x[0], x[2], x[4]);
+        x[7] = (attitude * Vector3::from(sensors.body_velocity)).z;
     }
     if x.iter().all(|v| v.is_finite()) {
         Ok(x)
@@ -114,7 +111,6 @@ pub fn eq6_state(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::{UnitQuaternion, Vector3};
 
     const ALL: MeasurementKinds = MeasurementKinds {
         attitude: AttitudeInput::Quaternion,
