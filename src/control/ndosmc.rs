@@ -944,6 +944,15 @@ impl NdoSmc {
         a.m * (1.0 - self.matched[3] / a.g).max(0.5)
     }
 
+    /// The vehicle's weight (N) as the altitude channel's matched estimate tells it,
+    /// `m_n (g - residual)`, not bounded below as [`Self::mass_estimate`] is (0 at the
+    /// least): what a floor on the collective thrust may be a fraction of without keeping a
+    /// vehicle lighter than the estimate's bound from descending.
+    pub fn weight_estimate(&self) -> f64 {
+        let a = &self.config.airframe;
+        (a.m * (a.g - self.matched[3])).max(0.0)
+    }
+
     /// The reference with roll and pitch scaled down together until
     /// `cos(phi) cos(theta) >= `[`Self::tilt_cosine_min`] (altitude before attitude: a
     /// vehicle that cannot hold both keeps its height).

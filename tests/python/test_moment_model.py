@@ -83,12 +83,15 @@ def test_at_the_nominal_point_the_exact_moments_saturate_less_and_track_closer(
     plant_fmu: Path, controller_fmu: Path
 ) -> None:
     # 1 ms, no latency, nominal airframe: both fly; the rotors touch a limit after the
-    # disturbance's onset (measured 0.58 % of the steps with l*U, 0.40 % exact) and the
-    # attitude's steady error of the last 5 s is smaller with the exact moments.
+    # disturbance's onset for 25 steps either way (measured 0.13 % of the steps after the
+    # first second; before the thrust floor the onset drove them all to zero: 0.58 % with l*U,
+    # 0.40 % exact) and the attitude's steady error of the last 5 s is smaller with the exact
+    # moments.
     rows = {m: _envelope_point(plant_fmu, controller_fmu, m, 1e-3, 0, 1.0) for m in MODELS}
     small, exact = rows["small_angle"], rows["rigid_body"]
-    print({m: (r["saturated_fraction"], _steady(r)) for m, r in rows.items()})
-    assert exact["saturated_fraction"] < 0.8 * small["saturated_fraction"]
+    print({m: (r["saturated_fraction_after_1s"], _steady(r)) for m, r in rows.items()})
+    assert exact["saturated_fraction"] <= small["saturated_fraction"]
+    assert exact["saturated_fraction_after_1s"] < 5e-3
     for c in ("phi", "theta", "psi"):
         assert _steady(exact)[c] < 0.9 * _steady(small)[c], c
     assert _steady(exact)["z"] <= _steady(small)["z"] * (1 + 1e-3)

@@ -140,7 +140,7 @@ CONTROLLER_ACTUATOR_PARAMETERS: tuple[str, ...] = (
     *(f"rotor_arm{i}" for i in range(1, 5)),
     *(f"rotor_spin{i}" for i in range(1, 5)),
     *("thrust_factor", "drag_factor", "rotor_speed_min", "rotor_speed_max", "pwm_min"),
-    *("pwm_max", "motor_tau_up", "motor_tau_down", "motor_tau_target"),
+    *("pwm_max", "motor_tau_up", "motor_tau_down", "motor_tau_target", "thrust_floor"),
     *("attitude_input", "rate_input", "velocity_input"),
 )
 

@@ -62,6 +62,9 @@ pub struct ControllerFmu {
     motor_tau_target: f64,
     /// How the actuator stage turns the law's roll, pitch and yaw inputs into body moments.
     moment_model: MomentModel,
+    /// The least collective thrust of the actuator stage, as a fraction of the vehicle's
+    /// weight (the controller's estimate).
+    thrust_floor: f64,
 }
 
 /// The measurement in the paper's z-up axes: NED/FRD is the 180 degree rotation about x, so
@@ -276,6 +279,10 @@ impl ControllerFmu {
                 let c = &self.rotors.command;
                 let b = self.rotors.coefficients.thrust;
                 let (f_min, f_max) = (b * c.w_min * c.w_min, b * c.w_max * c.w_max);
+                let wanted = Wrench {
+                    thrust: wanted.thrust.max(self.collective_thrust_floor()),
+                    ..wanted
+                };
                 let (thrusts, applied) = mixer.allocate_within(&wanted, f_min, f_max);
                 output.u = applied.to_generalized(l);
                 let w = self.rotor_speed_estimate;
@@ -317,6 +324,26 @@ impl ControllerFmu {
         let motor = &self.rotors.motor;
         let lag = motor.tau_up.max(motor.tau_down);
         if self.motor_tau_target > 0.0 { lag.min(self.motor_tau_target) } else { lag }
+    }
+
+    /// The least collective thrust (N) the actuator stage gives in flight: `thrust_floor`
+    /// times the weight the controller estimates (PX4's `MPC_THR_MIN` in spirit).
+    ///
+    /// Why: at zero collective thrust no rotor can slow down further, so roll, pitch and yaw
+    /// have no authority at all, and the allocation's priority cannot help, since the
+    /// motor lead then commands every rotor to zero alike. The paper's onset makes the
+    /// altitude channel ask for that (its kinematic disturbance jumps by 0.54 m/s upwards):
+    /// measured at 1 ms, nominal airframe, without a floor all four rotors were at zero for
+    /// 70 ms and the yaw error grew at the onset's 1 rad/s to a peak of 0.097 rad (0.124 at
+    /// inertia x3, where roll was starved too). A floor relative to the weight leaves every
+    /// vehicle the same descent authority, `(1 - thrust_floor) g`.
+    fn collective_thrust_floor(&self) -> f64 {
+        match &self.controller {
+            Some(controller) if self.thrust_floor > 0.0 => {
+                self.thrust_floor * controller.weight_estimate()
+            }
+            _ => 0.0,
+        }
     }
 
     /// Whether the motor lead acts: a target faster than the motors' slower time constant.
@@ -439,6 +466,7 @@ impl Model for ControllerFmu {
             rotor_speed_estimate: [0.0; 4],
             motor_tau_target: 0.0,
             moment_model: MomentModel::SmallAngle,
+            thrust_floor: 0.0,
         }
     }
 
@@ -704,6 +732,36 @@ mod tests {
                 model.do_step(t, 1e-3).unwrap();
                 let held = model.controller.as_ref().unwrap().held_input();
                 assert_eq!(held, law_input);
+            }
+        }
+    }
+
+    #[test]
+    fn the_thrust_floor_keeps_yaw_authority_while_the_altitude_asks_for_no_thrust() {
+        // The law asks for no collective thrust and a yaw moment beyond the rotors' reach
+        // (the paper's onset: the altitude's kinematic disturbance jumps upwards while the
+        // heading's does too). Without the floor every rotor sits at zero and no yaw moment
+        // is left; with it the collective is the floor's fraction of the estimated weight
+        // (at hover: the nominal weight) and the yaw moment has the sign asked for.
+        for floor in [0.0, 0.5] {
+            let mut model = with_start_values::<ControllerFmu>();
+            set(&mut model, "actuation", Value::Integer(1));
+            set(&mut model, "thrust_floor", Value::Real(floor));
+            model.measured = State::from_column_slice(&[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.0, 0.0]);
+            model.initialize(0.0).unwrap();
+            let weight = model.config.airframe.hover_thrust();
+            let mut asked = model.output;
+            asked.u = [0.0, 0.0, -0.5, -3.0];
+            let (_, actuated) = model.actuate(asked).unwrap();
+            let (thrust, yaw) = (actuated.thrust, actuated.moment[2]);
+            if floor == 0.0 {
+                assert!(thrust.abs() <= 1e-12 && yaw.abs() <= 1e-12, "{thrust} {yaw}");
+            } else {
+                // (The saturated yaw may move the collective by its share.)
+                let least = floor * weight;
+                let most = least * (1.0 + crate::physics::rotors::YAW_THRUST_SHARE);
+                assert!((least - 1e-9..=most + 1e-9).contains(&thrust), "{thrust}");
+                assert!(yaw < -1e-3, "{yaw}");
             }
         }
     }

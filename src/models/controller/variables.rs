@@ -352,6 +352,10 @@ crate::fmu_variables! {
         /// of the motor model within the speed limits (0 or at least the motors' own: no lead)
         motor_tau_target: parameter Real unit("s") start(0.01) range(0.0, 10.0)
             => { motor_tau_target };
+        /// Least collective thrust in flight with rotor-level actuation, as a fraction of the
+        /// vehicle's weight (the controller's estimate): keeps roll, pitch and yaw authority
+        /// when the altitude channel asks for no thrust (0: none)
+        thrust_floor: parameter Real unit("1") start(0.5) range(0.0, 0.9) => { thrust_floor };
         /// Largest (lambda + K/width)*T for a communication step T; above it both gains are
         /// scaled down so that the sampled loop stays stable (0: no limit)
         sampled_gain_limit: parameter Real unit("1") start(1.0) range(0.0, INF)
