@@ -906,17 +906,21 @@ impl NdoSmc {
         };
         if self.config.reference_shaper {
             let target = self.within_tilt_limit(raw.at(self.time));
-            let mut limits = self.config.shaper;
+            let limits = self.config.shaper;
+            let mut rise = limits.accel_max;
             if self.config.thrust_max.is_finite() {
-                // Climb and descend with at most half of the acceleration margin the
-                // rotors leave at level hover (a tenth kept for control).
+                // Climb with at most half of the acceleration margin the rotors leave at
+                // level hover (a tenth kept for control); a climb is stopped by gravity,
+                // within the shaper's own limit (`Shaper::sample_with_rise_limit`).
                 let a = &self.config.airframe;
                 let margin = 0.9 * self.config.thrust_max / self.mass_estimate() - a.g;
-                limits.accel_max[3] = limits.accel_max[3].min((0.5 * margin).max(0.1));
+                rise[ALTITUDE] = rise[ALTITUDE].min((0.5 * margin).max(0.1));
             }
             Reference::External {
                 time: self.time,
-                sample: self.shaper.sample(&target, &limits, step),
+                sample: self
+                    .shaper
+                    .sample_with_rise_limit(&target, &limits, &rise, step),
             }
         } else {
             raw

@@ -64,19 +64,42 @@ impl Shaper {
         limits: &ShaperLimits,
         step: f64,
     ) -> ReferenceSample {
+        self.sample_with_rise_limit(raw, limits, &limits.accel_max, step)
+    }
+
+    /// [`Self::sample`] with the positive acceleration of each channel limited to
+    /// `rise_max` (at most `limits.accel_max`, which stays the limit of the negative one).
+    ///
+    /// Why: a vehicle's climb is limited by its rotors' thrust margin, which may be small
+    /// (a heavy vehicle) and is only known as an estimate that changes in flight, while it
+    /// stops a climb with gravity. Braking a climb with the climb's limit made the shaped
+    /// height overshoot by metres once the estimate had lowered the limit after the rate had
+    /// built up (measured: a 2x-heavy vehicle under sensor noise, the shaped 2 m set-point
+    /// swinging between -2.6 and 5.2 m). The square-root branch brakes with the limit on the
+    /// braking side.
+    pub fn sample_with_rise_limit(
+        &self,
+        raw: &ReferenceSample,
+        limits: &ShaperLimits,
+        rise_max: &[f64; 4],
+        step: f64,
+    ) -> ReferenceSample {
         let mut accel = [0.0; 4];
         #[allow(clippy::needless_range_loop)] // five per-channel arrays at once
         for i in 0..N_CHANNELS {
-            let (w, v_max, a_max) = (limits.frequency[i], limits.rate_max[i], limits.accel_max[i]);
+            let (w, v_max, fall) = (limits.frequency[i], limits.rate_max[i], limits.accel_max[i]);
+            let rise = rise_max[i].min(fall);
             let e = raw.value[i] - self.value[i];
-            let approach = (w * e.abs()).min((2.0 * a_max * e.abs()).sqrt()).min(v_max);
+            // Approaching from below (e > 0) brakes with a negative acceleration.
+            let brake = if e > 0.0 { fall } else { rise };
+            let approach = (w * e.abs()).min((2.0 * brake * e.abs()).sqrt()).min(v_max);
             let v_des = raw.rate[i] + approach.copysign(e);
-            let mut a = (raw.accel[i] + 4.0 * w * (v_des - self.rate[i])).clamp(-a_max, a_max);
+            let mut a = (raw.accel[i] + 4.0 * w * (v_des - self.rate[i])).clamp(-fall, rise);
             if step > 0.0 {
                 // The rate at the end of the step within the limit.
                 let v_end = (self.rate[i] + step * a)
                     .clamp(-v_max.max(raw.rate[i].abs()), v_max.max(raw.rate[i].abs()));
-                a = ((v_end - self.rate[i]) / step).clamp(-a_max, a_max);
+                a = ((v_end - self.rate[i]) / step).clamp(-fall, rise);
             }
             accel[i] = a;
         }
@@ -175,6 +198,43 @@ mod tests {
             );
             assert!((last.rate[i] - r.rate[i]).abs() < 2e-5);
         }
+    }
+
+    #[test]
+    fn a_climb_limited_by_a_falling_rise_limit_brakes_without_overshoot() {
+        // The rise limit (a thrust margin's estimate) drops from 5 to 0.1 m/s2 once the
+        // climb rate has built up: braking is a negative acceleration, within the shaper's
+        // own limit, so the height still stops at the set-point.
+        let step = |_t: f64| ReferenceSample {
+            value: [0.0, 0.0, 0.0, 2.0],
+            ..ReferenceSample::default()
+        };
+        let h = 1e-3;
+        let mut shaper = Shaper::at([0.0; 4], [0.0; 4]);
+        let mut highest = f64::NEG_INFINITY;
+        for k in 0..20_000 {
+            let rise = if k < 700 { 5.0 } else { 0.1 };
+            let s = shaper.sample_with_rise_limit(&step(0.0), &LIMITS, &[5.0, 5.0, 5.0, rise], h);
+            assert!(s.accel[3] <= rise + 1e-12 && s.accel[3] >= -LIMITS.accel_max[3] - 1e-12);
+            shaper.advance(&s, h);
+            highest = highest.max(shaper.value[3]);
+        }
+        assert!(highest <= 2.0 + 1e-9, "{highest}");
+        assert!((shaper.value[3] - 2.0).abs() < 1e-3, "{}", shaper.value[3]);
+        // The same with a symmetric limit of 0.1 from then on overshoots by metres.
+        let mut symmetric = Shaper::at([0.0; 4], [0.0; 4]);
+        let mut highest = f64::NEG_INFINITY;
+        for k in 0..20_000 {
+            let a = if k < 700 { 5.0 } else { 0.1 };
+            let limits = ShaperLimits {
+                accel_max: [5.0, 5.0, 5.0, a],
+                ..LIMITS
+            };
+            let s = symmetric.sample(&step(0.0), &limits, h);
+            symmetric.advance(&s, h);
+            highest = highest.max(symmetric.value[3]);
+        }
+        assert!(highest > 3.0, "{highest}");
     }
 
     #[test]
