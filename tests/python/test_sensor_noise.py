@@ -49,6 +49,21 @@ def test_noisy_flight_meets_the_noise_bars(dist_paths: dict[str, Path], step: fl
     assert ndosmc["command_activity"] <= 2.0 * pid["command_activity"]
 
 
+def test_the_two_times_heavy_vehicle_keeps_its_height_under_noise(
+    dist_paths: dict[str, Path],
+) -> None:
+    # Thrust to weight 1.25: the vehicle climbs to 2 m at the top of its thrust and holds it
+    # under noise (seed 3, 1 ms: before the shaper braked a climb with its own limit, the
+    # shaped set-point swung between -2.6 and 5.2 m and the height error of the last 5 s
+    # reached 1.8 m).
+    point = {**_point("ndosmc", 1e-3, 3, dist_paths), "mass_factor": 2.0}
+    row = run_point(point)
+    assert row["status"] == "ok", row["error"]
+    assert row["z_steady_state_error"] < 0.1
+    assert row["z_rms_last_5s"] <= 3.0 * CHANNEL_SIGMA["z"]
+    assert row["commands_within_limits"]
+
+
 def test_without_noise_the_noise_limit_changes_nothing(dist_paths: dict[str, Path]) -> None:
     # The deterministic paper flight (1 ms, the rotor-level plant, through the onset at 6 s)
     # with the limit on (default) and off: the estimate reads no noise, so not one bit moves.
