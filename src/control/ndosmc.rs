@@ -87,13 +87,13 @@ const ALTITUDE: usize = 3;
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
 /// Format version written first by [`NdoSmc::save`].
-const SERIAL_VERSION: f64 = 4.0;
+const SERIAL_VERSION: f64 = 5.0;
 
 /// Number of `f64`s the PID baseline's state takes in [`NdoSmc::save`].
 const PID_SERIALIZED_LEN: usize = 64;
 
 /// Number of `f64`s [`NdoSmc::save`] appends (fixed for a format version).
-pub const SERIALIZED_LEN: usize = 595 + PID_SERIALIZED_LEN;
+pub const SERIALIZED_LEN: usize = 611 + PID_SERIALIZED_LEN;
 
 /// Every parameter of the controller; per-channel arrays are ordered roll, pitch, yaw,
 /// altitude.
@@ -1236,7 +1236,14 @@ impl NdoSmc {
             w.state(&point.sample);
             w.values(&point.estimate);
             for noise in &point.noise {
-                w.values(&[noise.measured, noise.change, noise.known, noise.variance]);
+                w.values(&[
+                    noise.measured,
+                    noise.change,
+                    noise.known,
+                    noise.variance,
+                    noise.interval,
+                    noise.interval_before,
+                ]);
             }
         }
         w.state(&self.measurement);
@@ -1294,9 +1301,16 @@ impl NdoSmc {
             let (time, sample, estimate) = (r.value()?, r.state()?, r.array()?);
             let mut noise = [NoiseTrack::default(); 4];
             for track in &mut noise {
-                let [measured, change, known, variance] = r.array()?;
+                let [measured, change, known, variance, interval, interval_before] = r.array()?;
                 let finite = [measured, change, variance].iter().all(|v| v.is_finite());
-                if !finite || !(0.0..=NOISE_COUNT_MAX).contains(&known) || known.fract() != 0.0 {
+                let intervals = [interval, interval_before]
+                    .iter()
+                    .all(|v| v.is_finite() && *v >= 0.0);
+                if !finite
+                    || !intervals
+                    || !(0.0..=NOISE_COUNT_MAX).contains(&known)
+                    || known.fract() != 0.0
+                {
                     return Err(ControlError::CorruptState("noise track"));
                 }
                 *track = NoiseTrack {
@@ -1304,6 +1318,8 @@ impl NdoSmc {
                     change,
                     known,
                     variance,
+                    interval,
+                    interval_before,
                 };
             }
             *point = ObserverPoint {

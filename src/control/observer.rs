@@ -22,7 +22,8 @@
 //! sensor's angle or height noise) enters it as `(n_b - n_a)/T`, and the estimate takes about
 //! `h*sigma` of it (for `h*T` small), whatever the step. The observer estimates `sigma` per
 //! channel from the lag-one product of `d_meas`'s changes, `D_k = d_meas_k - d_meas_(k-1)`:
-//! for that noise `E[D_k*D_(k-1)] = -4*sigma^2/T^2`, while a smooth disturbance gives a small
+//! for that noise `E[D_k*D_(k-1)] = -4*sigma^2/T^2` (at a fixed step; [`NoiseTrack`] weighs
+//! varying intervals), while a smooth disturbance gives a small
 //! positive product and a single jump (the paper's onset) a product of about zero, so neither
 //! reads as noise. `sigma^2 = -T^2*D_k*D_(k-1)/4` is averaged over [`NOISE_WINDOW`]; with a
 //! noise limit `L` (rad/s; m/s) the gain is `min(h, L/sigma)`, which keeps the estimate's
@@ -53,8 +54,13 @@ pub struct NoiseTrack {
     /// How many `d_meas` were taken in (`measured` holds one from 1, `change` from 2, and
     /// `variance` averages `known - 2` products); saturates at [`NOISE_COUNT_MAX`].
     pub known: f64,
-    /// The average of `-T^2*D_k*D_(k-1)/4` (rad^2; m^2); negative for a smooth signal.
+    /// The average of `-D_k*D_(k-1)/W` (rad^2; m^2; `W` below); negative for a smooth
+    /// signal.
     pub variance: f64,
+    /// The interval of `measured` (s; 0 until one was taken in).
+    pub interval: f64,
+    /// The interval of the `d_meas` before it (s).
+    pub interval_before: f64,
 }
 
 impl NoiseTrack {
@@ -64,6 +70,13 @@ impl NoiseTrack {
     }
 
     /// Takes in the `d_meas` of an interval of `interval` s.
+    ///
+    /// For white position noise of variance `s^2` and the intervals `T_k` (this one),
+    /// `T_(k-1)`, `T_(k-2)` of the three `d_meas` the two changes span,
+    /// `E[D_k D_(k-1)] = -s^2 W` with `W = 1/(T_k T_(k-1)) + 2/T_(k-1)^2 + 1/(T_(k-1) T_(k-2))`
+    /// (`4/T^2` for a fixed step): each change shares one `d_meas`, whose noise is the
+    /// difference of two samples. With the current interval alone in `W` a master whose
+    /// communication step varies would bias the estimate.
     fn update(&mut self, measured: f64, interval: f64) {
         if !(measured.is_finite() && interval.is_finite() && interval > 0.0) {
             return;
@@ -71,7 +84,10 @@ impl NoiseTrack {
         if self.known >= 1.0 {
             let change = measured - self.measured;
             if self.known >= 2.0 {
-                let product = -0.25 * interval * interval * change * self.change;
+                let (before, oldest) = (self.interval, self.interval_before);
+                let weight =
+                    1.0 / (interval * before) + 2.0 / (before * before) + 1.0 / (before * oldest);
+                let product = -change * self.change / weight;
                 // The plain mean of the first products, then the window's average.
                 let blend = (-(-interval / NOISE_WINDOW).exp_m1()).max(1.0 / (self.known - 1.0));
                 let variance = self.variance + blend * (product - self.variance);
@@ -82,6 +98,8 @@ impl NoiseTrack {
             }
             self.change = change;
         }
+        self.interval_before = self.interval;
+        self.interval = interval;
         self.measured = measured;
         self.known = (self.known + 1.0).min(NOISE_COUNT_MAX);
     }
@@ -293,6 +311,16 @@ mod tests {
         sigma: f64,
         big_d: impl Fn(f64) -> f64,
     ) -> DisturbanceObserver {
+        noisy_run_at(|k| k as f64 * step, n, sigma, big_d)
+    }
+
+    /// [`noisy_run`] with the `k`-th sample at `time_of(k)`.
+    fn noisy_run_at(
+        time_of: impl Fn(usize) -> f64,
+        n: usize,
+        sigma: f64,
+        big_d: impl Fn(f64) -> f64,
+    ) -> DisturbanceObserver {
         use crate::physics::sensors::{GaussianNoise, SignalGroup};
         let mut noise = GaussianNoise::new(7, SignalGroup::Angles, sigma);
         let noisy = |t: f64, noise: &mut GaussianNoise| {
@@ -305,10 +333,23 @@ mod tests {
         let mut observer = DisturbanceObserver::new([1000.0; 4], 0.0, &noisy(0.0, &mut noise))
             .with_noise_limit(0.05);
         for k in 1..=n {
-            let t = k as f64 * step;
+            let t = time_of(k);
             observer.consume(t, &noisy(t, &mut noise));
         }
         observer
+    }
+
+    #[test]
+    fn position_noise_is_estimated_when_the_step_varies() {
+        // Steps alternating 1 and 4 ms (a master with a varying communication step): with
+        // the current interval alone in the weight the estimate would be about 2.3x sigma.
+        let sigma = 1e-3;
+        let time_of = |k: usize| (k / 2) as f64 * 5e-3 + if k % 2 == 1 { 1e-3 } else { 0.0 };
+        let observer = noisy_run_at(time_of, 1600, sigma, |t| 0.4 * t);
+        for i in 0..4 {
+            let estimated = observer.noise_sigma()[i];
+            assert!((estimated / sigma - 1.0).abs() < 0.15, "{estimated}");
+        }
     }
 
     #[test]

@@ -512,12 +512,15 @@ class ObserverPoint:
 @dataclass(frozen=True)
 class NoiseTrack:
     """``NoiseTrack`` of the four channels: the latest ``d_meas``, its change, how many were
-    taken in and the averaged ``-T^2 D_k D_(k-1) / 4``."""
+    taken in, the averaged ``-D_k D_(k-1) / W`` (observer.rs: ``W`` weighs the three
+    intervals, ``4/T^2`` at a fixed step) and the intervals of the latest two ``d_meas``."""
 
     measured: tuple[float, ...] = (0.0,) * 4
     change: tuple[float, ...] = (0.0,) * 4
     known: float = 0.0
     variance: tuple[float, ...] = (0.0,) * 4
+    interval: float = 0.0
+    interval_before: float = 0.0
 
     def sigma(self) -> list[float]:
         return [math.sqrt(max(v, 0.0)) for v in self.variance]
@@ -535,14 +538,19 @@ class NoiseTrack:
             if self.known >= 2.0:
                 # the plain mean of the first products, then the window's average
                 blend = max(-math.expm1(-interval / NOISE_WINDOW), 1.0 / (self.known - 1.0))
+                before, oldest = self.interval, self.interval_before
+                weight = 1.0 / (interval * before) + 2.0 / (before * before)
+                weight += 1.0 / (before * oldest)
                 for i in range(4):
-                    product = -0.25 * interval * interval * new_change[i] * self.change[i]
+                    product = -new_change[i] * self.change[i] / weight
                     v = variance[i] + blend * (product - variance[i])
                     if math.isfinite(v):  # an overflow leaves the estimate as it was
                         variance[i] = v
             change = new_change
         known = min(self.known + 1.0, NOISE_COUNT_MAX)
-        return NoiseTrack(tuple(m), tuple(change), known, tuple(variance))
+        return NoiseTrack(
+            tuple(m), tuple(change), known, tuple(variance), interval, self.interval
+        )
 
 
 def _noise_limited(h: float, limit: float, sigma: float) -> float:
