@@ -5,6 +5,7 @@
 //! - [`smc`]: switching laws, the reaching-law SMC of eq. 13 and the gain scheduling `K(x)`;
 //! - [`nominal`]: the nominal model in closed loop with the nominal SMC;
 //! - [`observer`]: the disturbance observer of eq. 24-25, discretised without bias;
+//! - [`latency`]: the measurement's latency identified from the response to the commands;
 //! - [`moments`]: the body moments of a rigid body that realise the law's Euler-angle
 //!   accelerations exactly, and their inverse (the actuator stage's `moment_model`);
 //! - [`ndosmc`]: the complete controller [`NdoSmc`] with its [`ControllerConfig`];
@@ -14,6 +15,7 @@
 //! `docs/CONTROLLER.md` explains every design decision.
 
 pub mod cascade;
+pub mod latency;
 pub mod measurement;
 pub mod modes;
 pub mod moments;

@@ -29,6 +29,7 @@
 
 use super::ControlError;
 use super::cascade::{CascadeConfig, CascadePid};
+use super::latency::{LATENCY_CANDIDATES, LatencyIdentifier};
 use super::modes::{Mode, OutputTiming, SwitchingLaw};
 use super::nominal::NominalModel;
 use super::observer::{
@@ -87,13 +88,13 @@ const ALTITUDE: usize = 3;
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
 /// Format version written first by [`NdoSmc::save`].
-const SERIAL_VERSION: f64 = 5.0;
+const SERIAL_VERSION: f64 = 6.0;
 
 /// Number of `f64`s the PID baseline's state takes in [`NdoSmc::save`].
 const PID_SERIALIZED_LEN: usize = 64;
 
 /// Number of `f64`s [`NdoSmc::save`] appends (fixed for a format version).
-pub const SERIALIZED_LEN: usize = 611 + PID_SERIALIZED_LEN;
+pub const SERIALIZED_LEN: usize = 670 + PID_SERIALIZED_LEN;
 
 /// Every parameter of the controller; per-channel arrays are ordered roll, pitch, yaw,
 /// altitude.
@@ -440,6 +441,8 @@ pub struct NdoSmc {
     /// sample and after the one before: the law's feed-forward of `d_hat'`.
     d_hat_rate: [f64; 4],
     d_hat_rate_before: [f64; 4],
+    /// The evidence on the measurement's latency ([`super::latency`]).
+    latency: LatencyIdentifier,
 }
 
 impl NdoSmc {
@@ -472,6 +475,7 @@ impl NdoSmc {
             pid: CascadePid::new(pid_config(&config))?,
             d_hat_rate: [0.0; 4],
             d_hat_rate_before: [0.0; 4],
+            latency: LatencyIdentifier::default(),
         })
     }
 
@@ -507,6 +511,7 @@ impl NdoSmc {
         self.matched_before = [0.0; 4];
         self.d_hat_rate = [0.0; 4];
         self.d_hat_rate_before = [0.0; 4];
+        self.latency = LatencyIdentifier::default();
         // (The state is finite: checked before every restart.)
         let _ = self.pid.reset(measured);
         let x = as_array(measured);
@@ -561,6 +566,13 @@ impl NdoSmc {
         let gains = from.as_ref().map(|from| self.filter_gains(&from.noise));
         if let (Some(from), Some(gains)) = (&from, &gains) {
             self.matched = self.matched_update(from, self.time, &measured, gains);
+        }
+        // The latency's evidence grows with new samples only (a corrected one would count
+        // its interval twice).
+        if self.time > self.observer.latest.time {
+            let latest = self.observer.latest;
+            let values = self.latency_values(&latest, self.time, &measured);
+            self.latency.update(values, self.time - latest.time);
         }
         self.observer.consume(self.time, &measured);
         if let (Some(from), Some(gains)) = (&from, &gains) {
@@ -625,6 +637,50 @@ impl NdoSmc {
                 m
             }
         })
+    }
+
+    /// The latency identifier's values of the interval from `from` to the new `sample` at
+    /// `time` ([`super::latency`]): the measured mean rate acceleration minus the nominal
+    /// drift, and the nominal input gain times the mean command over the interval shifted by
+    /// each candidate latency (the configured `measurement_delay` plus 0, 1, .. intervals).
+    /// `None` where the command history does not reach back far enough.
+    fn latency_values(
+        &self,
+        from: &ObserverPoint,
+        time: f64,
+        sample: &State,
+    ) -> Option<([f64; 4], [[f64; 4]; LATENCY_CANDIDATES])> {
+        let interval = time - from.time;
+        if interval.is_nan() || interval <= 0.0 {
+            return None;
+        }
+        let mid = (from.sample + sample) * 0.5;
+        let airframe = &self.config.airframe;
+        let (drift, input_gain) = (airframe.drift(&mid), airframe.input_gain(&mid));
+        let (before, after) = (as_array(&from.sample), as_array(sample));
+        let measured = std::array::from_fn(|i| {
+            let r = rate_index(i);
+            (after[r] - before[r]) / interval - drift[i]
+        });
+        let mut commanded = [[0.0; 4]; LATENCY_CANDIDATES];
+        for (k, candidate) in commanded.iter_mut().enumerate() {
+            let delay = self.config.measurement_delay + k as f64 * interval;
+            let u = self.applied.mean_over(from.time - delay, time - delay)?;
+            *candidate = std::array::from_fn(|i| input_gain[i] * u[i]);
+        }
+        Some((measured, commanded))
+    }
+
+    /// The measurement's latency (s) as the response to the applied commands tells it: the
+    /// configured `measurement_delay` plus the identified number of sample intervals
+    /// ([`super::latency`]); the configured delay until the evidence is clear.
+    pub fn latency_estimate(&self) -> f64 {
+        let interval = self
+            .observer
+            .anchor
+            .map_or(0.0, |a| self.observer.latest.time - a.time);
+        let samples = self.latency.latency_samples().unwrap_or(0);
+        self.config.measurement_delay + samples as f64 * interval.max(0.0)
     }
 
     /// The factors by which the stored matched estimate is scaled at the collective thrust
@@ -1274,6 +1330,15 @@ impl NdoSmc {
         w.values(&self.d_hat_rate_before);
         w.values(&self.shaper.value);
         w.values(&self.shaper.rate);
+        let latency = &self.latency;
+        w.values(&latency.measured);
+        w.values(&latency.measured_power);
+        let parts = [&latency.commanded, &latency.cross, &latency.commanded_power];
+        for candidate in parts.into_iter().flatten() {
+            w.values(candidate);
+        }
+        w.values(&[latency.seen, latency.named]);
+        w.flag(latency.started);
         let mut pid = Vec::new();
         self.pid.save(&mut pid);
         for v in pid {
@@ -1362,6 +1427,25 @@ impl NdoSmc {
             value: r.array()?,
             rate: r.array()?,
         };
+        let mut latency = LatencyIdentifier {
+            measured: r.array()?,
+            measured_power: r.array()?,
+            ..Default::default()
+        };
+        let parts = [
+            &mut latency.commanded,
+            &mut latency.cross,
+            &mut latency.commanded_power,
+        ];
+        for candidate in parts.into_iter().flatten() {
+            *candidate = r.array()?;
+        }
+        [latency.seen, latency.named] = r.array()?;
+        latency.started = r.flag()?;
+        if !latency.is_valid() {
+            return Err(ControlError::CorruptState("latency evidence"));
+        }
+        controller.latency = latency;
         let mut pid = vec![0.0; PID_SERIALIZED_LEN];
         for v in &mut pid {
             *v = r.value()?;

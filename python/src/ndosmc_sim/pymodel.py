@@ -548,9 +548,7 @@ class NoiseTrack:
                         variance[i] = v
             change = new_change
         known = min(self.known + 1.0, NOISE_COUNT_MAX)
-        return NoiseTrack(
-            tuple(m), tuple(change), known, tuple(variance), interval, self.interval
-        )
+        return NoiseTrack(tuple(m), tuple(change), known, tuple(variance), interval, self.interval)
 
 
 def _noise_limited(h: float, limit: float, sigma: float) -> float:

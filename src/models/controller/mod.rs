@@ -346,6 +346,14 @@ impl ControllerFmu {
         }
     }
 
+    /// The output `latency_estimate` (s): the controller's identified latency, the
+    /// configured `measurement_delay` before initialization.
+    fn latency_estimate(&self) -> f64 {
+        self.controller
+            .as_ref()
+            .map_or(self.config.measurement_delay, NdoSmc::latency_estimate)
+    }
+
     /// Whether the motor lead acts: a target faster than the motors' slower time constant.
     fn lead_is_active(&self) -> bool {
         let motor = &self.rotors.motor;

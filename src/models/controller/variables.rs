@@ -179,6 +179,12 @@ crate::fmu_variables! {
         rotor_cmd[4]: output Real each(ROTORS) deps(all_inputs) => { actuated.rotor_cmd };
         /// Collective thrust applied
         thrust: output Real unit("N") deps(all_inputs) => { actuated.thrust };
+        /// The measurement's latency as the response to the applied commands tells it:
+        /// measurement_delay plus the number of sample intervals (0-3) by which the delayed
+        /// commands' changes best correlate with the measured accelerations' changes;
+        /// measurement_delay until the evidence is clear (a reading, not used by the law:
+        /// set measurement_delay to it to have it predicted)
+        latency_estimate: output Real unit("s") deps(all_inputs) => { fn latency_estimate };
         /// Body moments applied: l*U1..l*U3 with moment_model = small_angle, the rigid body's
         /// exact moments with rigid_body
         moment[3]: output Real unit("N.m") each(AXES) deps(all_inputs) => { actuated.moment };
