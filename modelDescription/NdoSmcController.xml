@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{27bf1248-6fa1-870d-e8c3-61ce4f82b298}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{e1aa00dd-aa0b-9030-1608-015f143a203b}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NdoSmcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -231,16 +231,16 @@
     <ScalarVariable name="U4" valueReference="33" description="Control input: U1..U3 roll, pitch and yaw (moments l*U: the applied body moments over l), U4 total thrust (total thrust)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="-1000000.0" max="1000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_hat1" valueReference="34" description="Observer estimate of the mismatched disturbance d (roll)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_hat1" valueReference="34" description="Observer estimate of the mismatched disturbance d (with estimate_lead led over its age: the value the law uses) (roll)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="d_hat2" valueReference="35" description="Observer estimate of the mismatched disturbance d (pitch)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_hat2" valueReference="35" description="Observer estimate of the mismatched disturbance d (with estimate_lead led over its age: the value the law uses) (pitch)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="d_hat3" valueReference="36" description="Observer estimate of the mismatched disturbance d (yaw)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_hat3" valueReference="36" description="Observer estimate of the mismatched disturbance d (with estimate_lead led over its age: the value the law uses) (yaw)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="d_hat4" valueReference="37" description="Observer estimate of the mismatched disturbance d (altitude)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="d_hat4" valueReference="37" description="Observer estimate of the mismatched disturbance d (with estimate_lead led over its age: the value the law uses) (altitude)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="phi_ref" valueReference="38" description="Roll reference in use" causality="output" variability="continuous" initial="calculated">
@@ -330,370 +330,385 @@
     <ScalarVariable name="thrust" valueReference="66" description="Collective thrust applied" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="latency_estimate" valueReference="67" description="The measurement&apos;s latency as the response to the applied commands tells it: measurement_delay plus the number of sample intervals (0-3) by which the delayed commands&apos; changes best correlate with the measured accelerations&apos; changes; measurement_delay until the evidence is clear (a reading, not used by the law: set measurement_delay to it to have it predicted)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="latency_estimate" valueReference="67" description="The measurement&apos;s latency as the response to the applied commands tells it: measurement_delay plus the number of sample intervals (0-3) by which the delayed commands&apos; changes best correlate with the measured accelerations&apos; changes; measurement_delay until the evidence is clear (predicted over with plant_identification)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="moment1" valueReference="68" description="Body moments applied: l*U1..l*U3 with moment_model = small_angle, the rigid body&apos;s exact moments with rigid_body (x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input_gain_estimate1" valueReference="68" description="Input gain of the plant relative to the nominal airframe&apos;s (the nominal inertia over the plant&apos;s), as the response to the applied commands at latency_estimate tells it, within 0.25-4; 1 until the latency is identified (used in the law with plant_identification) (x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_gain_estimate2" valueReference="69" description="Input gain of the plant relative to the nominal airframe&apos;s (the nominal inertia over the plant&apos;s), as the response to the applied commands at latency_estimate tells it, within 0.25-4; 1 until the latency is identified (used in the law with plant_identification) (y)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_gain_estimate3" valueReference="70" description="Input gain of the plant relative to the nominal airframe&apos;s (the nominal inertia over the plant&apos;s), as the response to the applied commands at latency_estimate tells it, within 0.25-4; 1 until the latency is identified (used in the law with plant_identification) (z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="moment1" valueReference="71" description="Body moments applied: l*U1..l*U3 with moment_model = small_angle, the rigid body&apos;s exact moments with rigid_body (x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="moment2" valueReference="69" description="Body moments applied: l*U1..l*U3 with moment_model = small_angle, the rigid body&apos;s exact moments with rigid_body (y)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="moment2" valueReference="72" description="Body moments applied: l*U1..l*U3 with moment_model = small_angle, the rigid body&apos;s exact moments with rigid_body (y)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="moment3" valueReference="70" description="Body moments applied: l*U1..l*U3 with moment_model = small_angle, the rigid body&apos;s exact moments with rigid_body (z)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="moment3" valueReference="73" description="Body moments applied: l*U1..l*U3 with moment_model = small_angle, the rigid body&apos;s exact moments with rigid_body (z)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="mode" valueReference="71" description="Control law" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mode" valueReference="74" description="Control law" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Mode" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="switching" valueReference="72" description="Realisation of sgn" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="switching" valueReference="75" description="Realisation of sgn" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="SwitchingLaw" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="attitude_input" valueReference="73" description="Which inputs give the attitude: the Euler angles phi, theta, psi or the quaternion quat_w..quat_z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="attitude_input" valueReference="76" description="Which inputs give the attitude: the Euler angles phi, theta, psi or the quaternion quat_w..quat_z" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="AttitudeInput" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rate_input" valueReference="74" description="Which inputs give the angular velocity: the Euler-angle rates dphi, dtheta, dpsi or the body rates body_rate_x..z (turned into Euler-angle rates exactly)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rate_input" valueReference="77" description="Which inputs give the angular velocity: the Euler-angle rates dphi, dtheta, dpsi or the body rates body_rate_x..z (turned into Euler-angle rates exactly)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="RateInput" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_input" valueReference="75" description="Which inputs give the vertical velocity: dz (world) or body_velocity_x..z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="velocity_input" valueReference="78" description="Which inputs give the vertical velocity: dz (world) or body_velocity_x..z" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="VelocityInput" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="use_external_reference" valueReference="76" description="Track the reference inputs *_ref_ext instead of the paper&apos;s reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="use_external_reference" valueReference="79" description="Track the reference inputs *_ref_ext instead of the paper&apos;s reference" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="reference_shaper" valueReference="77" description="Shape the reference from the vehicle&apos;s initial state within the shaper&apos;s rate and acceleration limits (step set-points settle without overshoot); false: the paper&apos;s law, which tracks the raw reference" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="reference_shaper" valueReference="80" description="Shape the reference from the vehicle&apos;s initial state within the shaper&apos;s rate and acceleration limits (step set-points settle without overshoot); false: the paper&apos;s law, which tracks the raw reference" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="shaper_frequency1" valueReference="78" description="Shaper speed w: the shaped reference settles critically damped at 2w (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shaper_frequency1" valueReference="81" description="Shaper speed w: the shaped reference settles critically damped at 2w (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1e-12" start="4.0"/>
     </ScalarVariable>
-    <ScalarVariable name="shaper_frequency2" valueReference="79" description="Shaper speed w: the shaped reference settles critically damped at 2w (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shaper_frequency2" valueReference="82" description="Shaper speed w: the shaped reference settles critically damped at 2w (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1e-12" start="4.0"/>
     </ScalarVariable>
-    <ScalarVariable name="shaper_frequency3" valueReference="80" description="Shaper speed w: the shaped reference settles critically damped at 2w (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shaper_frequency3" valueReference="83" description="Shaper speed w: the shaped reference settles critically damped at 2w (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1e-12" start="4.0"/>
     </ScalarVariable>
-    <ScalarVariable name="shaper_frequency4" valueReference="81" description="Shaper speed w: the shaped reference settles critically damped at 2w (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shaper_frequency4" valueReference="84" description="Shaper speed w: the shaped reference settles critically damped at 2w (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1e-12" start="1.7"/>
     </ScalarVariable>
-    <ScalarVariable name="shaper_rate_max1" valueReference="82" description="Largest rate of the shaped reference (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shaper_rate_max1" valueReference="85" description="Largest rate of the shaped reference (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1e-12" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="shaper_rate_max2" valueReference="83" description="Largest rate of the shaped reference (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shaper_rate_max2" valueReference="86" description="Largest rate of the shaped reference (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1e-12" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="shaper_rate_max3" valueReference="84" description="Largest rate of the shaped reference (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shaper_rate_max3" valueReference="87" description="Largest rate of the shaped reference (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1e-12" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="shaper_rate_max4" valueReference="85" description="Largest rate of the shaped reference (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shaper_rate_max4" valueReference="88" description="Largest rate of the shaped reference (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="1e-12" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="shaper_accel_max1" valueReference="86" description="Largest acceleration of the shaped reference (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shaper_accel_max1" valueReference="89" description="Largest acceleration of the shaped reference (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="1e-12" start="30.0"/>
     </ScalarVariable>
-    <ScalarVariable name="shaper_accel_max2" valueReference="87" description="Largest acceleration of the shaped reference (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shaper_accel_max2" valueReference="90" description="Largest acceleration of the shaped reference (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="1e-12" start="30.0"/>
     </ScalarVariable>
-    <ScalarVariable name="shaper_accel_max3" valueReference="88" description="Largest acceleration of the shaped reference (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shaper_accel_max3" valueReference="91" description="Largest acceleration of the shaped reference (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="1e-12" start="30.0"/>
     </ScalarVariable>
-    <ScalarVariable name="shaper_accel_max4" valueReference="89" description="Largest acceleration of the shaped reference (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shaper_accel_max4" valueReference="92" description="Largest acceleration of the shaped reference (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="1e-12" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="predict_stale_samples" valueReference="90" description="When the measurement is older than the controller time (Jacobi masters), predict it forward by its age" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="predict_stale_samples" valueReference="93" description="When the measurement is older than the controller time (Jacobi masters), predict it forward by its age" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="output_timing" valueReference="91" description="When the output takes in the measured inputs: predicted (computed in the step that leads to the communication point from the sample set before it, predicted over the step with the applied command; the same in every master order) or feedthrough (from the inputs set at the same point; for Gauss-Seidel masters)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="plant_identification" valueReference="94" description="Use what the response to the applied commands shows of the plant (latency_estimate, input_gain_estimate): the latency in the prediction and the matched observer, the roll, pitch and yaw input gains in the law too (NDOSMC; docs/CONTROLLER.md, &quot;Plant identification and estimate lead&quot;)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="estimate_lead" valueReference="95" description="Lead d_hat and the altitude&apos;s matched estimate by their filtered rates over how old they are (NDOSMC)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="output_timing" valueReference="96" description="When the output takes in the measured inputs: predicted (computed in the step that leads to the communication point from the sample set before it, predicted over the step with the applied command; the same in every master order) or feedthrough (from the inputs set at the same point; for Gauss-Seidel masters)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="OutputTiming" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="measurement_delay" valueReference="92" description="Known age of the measured inputs when they are set (the plant&apos;s sensor latency), over which they are predicted too; 0 if unknown (never needed for stability)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="measurement_delay" valueReference="97" description="Known age of the measured inputs when they are set (the plant&apos;s sensor latency), over which they are predicted too; 0 if unknown (never needed for stability)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="0.1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="latency_margin" valueReference="93" description="Samples of measurement latency the actual-system gains are limited for without knowing of them (the loop-bandwidth rule, docs/CONTROLLER.md); 0 if the plant has none" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="latency_margin" valueReference="98" description="Samples of measurement latency the actual-system gains are limited for without knowing of them (the loop-bandwidth rule, docs/CONTROLLER.md); 0 if the plant has none" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="100.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="matched_observer_gain" valueReference="94" description="Gain of the matched-disturbance observer (mode ndosmc): the rate acceleration the nominal model misses with the applied command (mass and inertia mismatch, a weak rotor), filtered and cancelled in the law; limited to half the loop bandwidth (0: off, the paper&apos;s law)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="matched_observer_gain" valueReference="99" description="Gain of the matched-disturbance observer (mode ndosmc): the rate acceleration the nominal model misses with the applied command (mass and inertia mismatch, a weak rotor), filtered and cancelled in the law; limited to half the loop bandwidth (0: off, the paper&apos;s law)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="noise_rate_limit" valueReference="95" description="The most sensor noise the disturbance estimate and the surface&apos;s position term may carry, per channel: the observer gain is limited to it over the position noise the observer estimates, the loop&apos;s bandwidth to three times that, and the motor lead of the collective thrust is lengthened with the height&apos;s noise (0: off, the paper&apos;s law)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="noise_rate_limit" valueReference="100" description="The most sensor noise the disturbance estimate and the surface&apos;s position term may carry, per channel: the observer gain is limited to it over the position noise the observer estimates, the loop&apos;s bandwidth to three times that, and the motor lead of the collective thrust is lengthened with the height&apos;s noise (0: off, the paper&apos;s law)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="c1" valueReference="96" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c1" valueReference="101" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c2" valueReference="97" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c2" valueReference="102" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c3" valueReference="98" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c3" valueReference="103" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c4" valueReference="99" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c4" valueReference="104" description="Surface slope c of s = c*e + e&apos; and delta = c*zeta + zeta&apos; (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k1" valueReference="100" description="Proportional reaching gain k of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k1" valueReference="105" description="Proportional reaching gain k of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k2" valueReference="101" description="Proportional reaching gain k of the nominal SMC, eq. 13 (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k2" valueReference="106" description="Proportional reaching gain k of the nominal SMC, eq. 13 (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k3" valueReference="102" description="Proportional reaching gain k of the nominal SMC, eq. 13 (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k3" valueReference="107" description="Proportional reaching gain k of the nominal SMC, eq. 13 (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k4" valueReference="103" description="Proportional reaching gain k of the nominal SMC, eq. 13 (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k4" valueReference="108" description="Proportional reaching gain k of the nominal SMC, eq. 13 (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="1e-12" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta1" valueReference="104" description="Switching gain eta of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta1" valueReference="109" description="Switching gain eta of the nominal SMC, eq. 13 (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta2" valueReference="105" description="Switching gain eta of the nominal SMC, eq. 13 (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta2" valueReference="110" description="Switching gain eta of the nominal SMC, eq. 13 (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="eta3" valueReference="106" description="Switching gain eta of the nominal SMC, eq. 13 (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta3" valueReference="111" description="Switching gain eta of the nominal SMC, eq. 13 (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="1.8"/>
     </ScalarVariable>
-    <ScalarVariable name="eta4" valueReference="107" description="Switching gain eta of the nominal SMC, eq. 13 (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eta4" valueReference="112" description="Switching gain eta of the nominal SMC, eq. 13 (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda1" valueReference="108" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda1" valueReference="113" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda2" valueReference="109" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda2" valueReference="114" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda3" valueReference="110" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda3" valueReference="115" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lambda4" valueReference="111" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda4" valueReference="116" description="Linear gain on delta of the actual-system SMC (the paper&apos;s eta*delta in eq. 21) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="h1" valueReference="112" description="Observer gain h, eq. 24-25 (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h1" valueReference="117" description="Observer gain h, eq. 24-25 (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="h2" valueReference="113" description="Observer gain h, eq. 24-25 (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h2" valueReference="118" description="Observer gain h, eq. 24-25 (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="h3" valueReference="114" description="Observer gain h, eq. 24-25 (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h3" valueReference="119" description="Observer gain h, eq. 24-25 (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="h4" valueReference="115" description="Observer gain h, eq. 24-25 (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h4" valueReference="120" description="Observer gain h, eq. 24-25 (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="boundary1" valueReference="116" description="Boundary-layer width on delta (switching = boundary_layer) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boundary1" valueReference="121" description="Boundary-layer width on delta (switching = boundary_layer) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="boundary2" valueReference="117" description="Boundary-layer width on delta (switching = boundary_layer) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boundary2" valueReference="122" description="Boundary-layer width on delta (switching = boundary_layer) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="boundary3" valueReference="118" description="Boundary-layer width on delta (switching = boundary_layer) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boundary3" valueReference="123" description="Boundary-layer width on delta (switching = boundary_layer) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="boundary4" valueReference="119" description="Boundary-layer width on delta (switching = boundary_layer) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="boundary4" valueReference="124" description="Boundary-layer width on delta (switching = boundary_layer) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="nominal_boundary1" valueReference="120" description="Boundary-layer width on the nominal s (switching = boundary_layer) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nominal_boundary1" valueReference="125" description="Boundary-layer width on the nominal s (switching = boundary_layer) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="nominal_boundary2" valueReference="121" description="Boundary-layer width on the nominal s (switching = boundary_layer) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nominal_boundary2" valueReference="126" description="Boundary-layer width on the nominal s (switching = boundary_layer) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="nominal_boundary3" valueReference="122" description="Boundary-layer width on the nominal s (switching = boundary_layer) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nominal_boundary3" valueReference="127" description="Boundary-layer width on the nominal s (switching = boundary_layer) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="nominal_boundary4" valueReference="123" description="Boundary-layer width on the nominal s (switching = boundary_layer) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nominal_boundary4" valueReference="128" description="Boundary-layer width on the nominal s (switching = boundary_layer) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="max_switching_slope1" valueReference="124" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_switching_slope1" valueReference="129" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_switching_slope2" valueReference="125" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_switching_slope2" valueReference="130" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_switching_slope3" valueReference="126" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_switching_slope3" valueReference="131" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_switching_slope4" valueReference="127" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_switching_slope4" valueReference="132" description="Largest slope K/width of the boundary layer on delta; the layer widens beyond boundary when K(x) would exceed it (0: no limit) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="rho1" valueReference="128" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho1" valueReference="133" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.49" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="rho2" valueReference="129" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho2" valueReference="134" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.49" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="rho3" valueReference="130" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho3" valueReference="135" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.49" start="0.03"/>
     </ScalarVariable>
-    <ScalarVariable name="rho4" valueReference="131" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rho4" valueReference="136" description="Relative uncertainty bound of the inertia (Ixx, Iyy, Izz) or mass (altitude) for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.49" start="0.07"/>
     </ScalarVariable>
-    <ScalarVariable name="observer_error_bound1" valueReference="132" description="Bound of the observer error |d - d_hat| for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="observer_error_bound1" valueReference="137" description="Bound of the observer error |d - d_hat| for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="observer_error_bound2" valueReference="133" description="Bound of the observer error |d - d_hat| for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="observer_error_bound2" valueReference="138" description="Bound of the observer error |d - d_hat| for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="observer_error_bound3" valueReference="134" description="Bound of the observer error |d - d_hat| for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="observer_error_bound3" valueReference="139" description="Bound of the observer error |d - d_hat| for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="observer_error_bound4" valueReference="135" description="Bound of the observer error |d - d_hat| for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="observer_error_bound4" valueReference="140" description="Bound of the observer error |d - d_hat| for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="mismatched_bound1" valueReference="136" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mismatched_bound1" valueReference="141" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.6"/>
     </ScalarVariable>
-    <ScalarVariable name="mismatched_bound2" valueReference="137" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mismatched_bound2" valueReference="142" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="mismatched_bound3" valueReference="138" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mismatched_bound3" valueReference="143" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="mismatched_bound4" valueReference="139" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mismatched_bound4" valueReference="144" description="Bound d* of the mismatched disturbance (gain scheduling without observer) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" start="0.8"/>
     </ScalarVariable>
-    <ScalarVariable name="matched_bound1" valueReference="140" description="Bound D* of the matched disturbance for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="matched_bound1" valueReference="145" description="Bound D* of the matched disturbance for the gain scheduling (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="matched_bound2" valueReference="141" description="Bound D* of the matched disturbance for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="matched_bound2" valueReference="146" description="Bound D* of the matched disturbance for the gain scheduling (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="matched_bound3" valueReference="142" description="Bound D* of the matched disturbance for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="matched_bound3" valueReference="147" description="Bound D* of the matched disturbance for the gain scheduling (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="matched_bound4" valueReference="143" description="Bound D* of the matched disturbance for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="matched_bound4" valueReference="148" description="Bound D* of the matched disturbance for the gain scheduling (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon1" valueReference="144" description="Margin epsilon added to the scheduled gain K(x) (roll)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="epsilon1" valueReference="149" description="Margin epsilon added to the scheduled gain K(x) (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon2" valueReference="145" description="Margin epsilon added to the scheduled gain K(x) (pitch)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="epsilon2" valueReference="150" description="Margin epsilon added to the scheduled gain K(x) (pitch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon3" valueReference="146" description="Margin epsilon added to the scheduled gain K(x) (yaw)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="epsilon3" valueReference="151" description="Margin epsilon added to the scheduled gain K(x) (yaw)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="epsilon4" valueReference="147" description="Margin epsilon added to the scheduled gain K(x) (altitude)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="epsilon4" valueReference="152" description="Margin epsilon added to the scheduled gain K(x) (altitude)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="m" valueReference="148" description="Nominal mass of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m" valueReference="153" description="Nominal mass of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="1e-12" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="g" valueReference="149" description="Gravitational acceleration of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g" valueReference="154" description="Gravitational acceleration of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="Jr" valueReference="150" description="Nominal rotor inertia of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Jr" valueReference="155" description="Nominal rotor inertia of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0.0" start="6.5e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="Ixx" valueReference="151" description="Nominal moment of inertia about x of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Ixx" valueReference="156" description="Nominal moment of inertia about x of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-12" start="0.00025"/>
     </ScalarVariable>
-    <ScalarVariable name="Iyy" valueReference="152" description="Nominal moment of inertia about y of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Iyy" valueReference="157" description="Nominal moment of inertia about y of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-12" start="0.000232"/>
     </ScalarVariable>
-    <ScalarVariable name="Izz" valueReference="153" description="Nominal moment of inertia about z of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="Izz" valueReference="158" description="Nominal moment of inertia about z of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="1e-12" start="0.000373"/>
     </ScalarVariable>
-    <ScalarVariable name="l" valueReference="154" description="Nominal arm length of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l" valueReference="159" description="Nominal arm length of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="1e-12" start="0.225"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_r" valueReference="155" description="Relative rotor speed assumed by the nominal model of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="omega_r" valueReference="160" description="Relative rotor speed assumed by the nominal model of the controller&apos;s model" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="frame" valueReference="156" description="Axes of the measured inputs and of the external reference: the paper&apos;s z up, or NED/FRD (pitch, yaw, z and their rates change sign); the control outputs are in the plant&apos;s input convention either way, the internal signals (references in use, nominal model) in z up" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="frame" valueReference="161" description="Axes of the measured inputs and of the external reference: the paper&apos;s z up, or NED/FRD (pitch, yaw, z and their rates change sign); the control outputs are in the plant&apos;s input convention either way, the internal signals (references in use, nominal model) in z up" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Frame" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="actuation" valueReference="157" description="What the outputs drive: the paper&apos;s generalised U1..U4 only, or rotor commands of one kind too (U1..U4 are then the applied, saturated control)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="actuation" valueReference="162" description="What the outputs drive: the paper&apos;s generalised U1..U4 only, or rotor commands of one kind too (U1..U4 are then the applied, saturated control)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Actuation" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="moment_model" valueReference="158" description="How the actuator stage turns the law&apos;s U1..U3 into body moments: small_angle, eq. 6&apos;s l*U (exact for the paper&apos;s model); rigid_body, the moments that give a rigid body the Euler-angle accelerations eq. 6 predicts for U, from the exact ZYX kinematics at the state the law used (refused within 0.06 degrees of 90 degrees pitch); the applied moments are mapped back to the U the observer and the prediction see" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="moment_model" valueReference="163" description="How the actuator stage turns the law&apos;s U1..U3 into body moments: small_angle, eq. 6&apos;s l*U (exact for the paper&apos;s model); rigid_body, the moments that give a rigid body the Euler-angle accelerations eq. 6 predicts for U, from the exact ZYX kinematics at the state the law used (refused within 0.06 degrees of 90 degrees pitch); the applied moments are mapped back to the U the observer and the prediction see" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="MomentModel" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="layout" valueReference="159" description="Arm layout of the actuator stage (the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="layout" valueReference="164" description="Arm layout of the actuator stage (the plant&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ArmLayout" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_arm1" valueReference="160" description="Arm (1..4, see layout) that each rotor sits on (rotor 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_arm1" valueReference="165" description="Arm (1..4, see layout) that each rotor sits on (rotor 1)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_arm2" valueReference="161" description="Arm (1..4, see layout) that each rotor sits on (rotor 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_arm2" valueReference="166" description="Arm (1..4, see layout) that each rotor sits on (rotor 2)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_arm3" valueReference="162" description="Arm (1..4, see layout) that each rotor sits on (rotor 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_arm3" valueReference="167" description="Arm (1..4, see layout) that each rotor sits on (rotor 3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_arm4" valueReference="163" description="Arm (1..4, see layout) that each rotor sits on (rotor 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_arm4" valueReference="168" description="Arm (1..4, see layout) that each rotor sits on (rotor 4)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_spin1" valueReference="164" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_spin1" valueReference="169" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 1)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_spin2" valueReference="165" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_spin2" valueReference="170" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 2)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_spin3" valueReference="166" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_spin3" valueReference="171" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 3)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_spin4" valueReference="167" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_spin4" valueReference="172" description="Spin direction of each rotor seen from above: 1 counterclockwise, -1 clockwise (rotor 4)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="-1" max="1" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust_factor" valueReference="168" description="Rotor thrust factor b (thrust = b*w^2), Table 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="thrust_factor" valueReference="173" description="Rotor thrust factor b (thrust = b*w^2), Table 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s2/rad2" min="1e-12" start="3.13e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="drag_factor" valueReference="169" description="Rotor drag factor d (yaw torque = d*w^2), Table 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="drag_factor" valueReference="174" description="Rotor drag factor d (yaw torque = d*w^2), Table 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s2/rad2" min="1e-12" start="7.5e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_speed_min" valueReference="170" description="Lowest rotor speed (zero throttle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_speed_min" valueReference="175" description="Lowest rotor speed (zero throttle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_speed_max" valueReference="171" description="Highest rotor speed (full throttle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rotor_speed_max" valueReference="176" description="Highest rotor speed (full throttle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1e-12" start="300.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pwm_min" valueReference="172" description="PWM pulse width of zero throttle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pwm_min" valueReference="177" description="PWM pulse width of zero throttle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="us" min="0.0" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="pwm_max" valueReference="173" description="PWM pulse width of full throttle" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pwm_max" valueReference="178" description="PWM pulse width of full throttle" causality="parameter" variability="fixed" initial="exact">
       <Real unit="us" min="0.0" start="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor_tau_up" valueReference="174" description="Motor time constant while speeding up, as the plant&apos;s (0: ideal motor); the law estimates the rotor speeds with it and limits its gains for it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="motor_tau_up" valueReference="179" description="Motor time constant while speeding up, as the plant&apos;s (0: ideal motor); the law estimates the rotor speeds with it and limits its gains for it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor_tau_down" valueReference="175" description="Motor time constant while slowing down, as the plant&apos;s (0: ideal motor)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="motor_tau_down" valueReference="180" description="Motor time constant while slowing down, as the plant&apos;s (0: ideal motor)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor_tau_target" valueReference="176" description="Time constant the actuator stage makes the motors respond with, commanding ahead of the motor model within the speed limits (0 or at least the motors&apos; own: no lead)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="motor_tau_target" valueReference="181" description="Time constant the actuator stage makes the motors respond with, commanding ahead of the motor model within the speed limits (0 or at least the motors&apos; own: no lead)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="10.0" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="thrust_floor" valueReference="177" description="Least collective thrust in flight with rotor-level actuation, as a fraction of the vehicle&apos;s weight (the controller&apos;s estimate): keeps roll, pitch and yaw authority when the altitude channel asks for no thrust (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="thrust_floor" valueReference="182" description="Least collective thrust in flight with rotor-level actuation, as a fraction of the vehicle&apos;s weight (the controller&apos;s estimate): keeps roll, pitch and yaw authority when the altitude channel asks for no thrust (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="0.9" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="sampled_gain_limit" valueReference="178" description="Largest (lambda + K/width)*T for a communication step T; above it both gains are scaled down so that the sampled loop stays stable (0: no limit)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sampled_gain_limit" valueReference="183" description="Largest (lambda + K/width)*T for a communication step T; above it both gains are scaled down so that the sampled loop stays stable (0: no limit)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="mode_as_integer" valueReference="71" description="Integer alias of the Enumeration parameter mode (same value reference; 0 traditional_smc, 1 gain_scheduled_smc, 2 ndosmc, 3 pid) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set mode itself" causality="local" variability="fixed" initial="calculated">
+    <ScalarVariable name="mode_as_integer" valueReference="74" description="Integer alias of the Enumeration parameter mode (same value reference; 0 traditional_smc, 1 gain_scheduled_smc, 2 ndosmc, 3 pid) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set mode itself" causality="local" variability="fixed" initial="calculated">
       <Integer min="0" max="3"/>
     </ScalarVariable>
-    <ScalarVariable name="switching_as_integer" valueReference="72" description="Integer alias of the Enumeration parameter switching (same value reference; 0 sign, 1 boundary_layer) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set switching itself" causality="local" variability="fixed" initial="calculated">
+    <ScalarVariable name="switching_as_integer" valueReference="75" description="Integer alias of the Enumeration parameter switching (same value reference; 0 sign, 1 boundary_layer) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set switching itself" causality="local" variability="fixed" initial="calculated">
       <Integer min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="attitude_input_as_integer" valueReference="73" description="Integer alias of the Enumeration parameter attitude_input (same value reference; 0 euler, 1 quaternion) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set attitude_input itself" causality="local" variability="fixed" initial="calculated">
+    <ScalarVariable name="attitude_input_as_integer" valueReference="76" description="Integer alias of the Enumeration parameter attitude_input (same value reference; 0 euler, 1 quaternion) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set attitude_input itself" causality="local" variability="fixed" initial="calculated">
       <Integer min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rate_input_as_integer" valueReference="74" description="Integer alias of the Enumeration parameter rate_input (same value reference; 0 euler_rates, 1 body_rates) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set rate_input itself" causality="local" variability="fixed" initial="calculated">
+    <ScalarVariable name="rate_input_as_integer" valueReference="77" description="Integer alias of the Enumeration parameter rate_input (same value reference; 0 euler_rates, 1 body_rates) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set rate_input itself" causality="local" variability="fixed" initial="calculated">
       <Integer min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_input_as_integer" valueReference="75" description="Integer alias of the Enumeration parameter velocity_input (same value reference; 0 vertical, 1 body) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set velocity_input itself" causality="local" variability="fixed" initial="calculated">
+    <ScalarVariable name="velocity_input_as_integer" valueReference="78" description="Integer alias of the Enumeration parameter velocity_input (same value reference; 0 vertical, 1 body) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set velocity_input itself" causality="local" variability="fixed" initial="calculated">
       <Integer min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="output_timing_as_integer" valueReference="91" description="Integer alias of the Enumeration parameter output_timing (same value reference; 0 predicted, 1 feedthrough) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set output_timing itself" causality="local" variability="fixed" initial="calculated">
+    <ScalarVariable name="output_timing_as_integer" valueReference="96" description="Integer alias of the Enumeration parameter output_timing (same value reference; 0 predicted, 1 feedthrough) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set output_timing itself" causality="local" variability="fixed" initial="calculated">
       <Integer min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="frame_as_integer" valueReference="156" description="Integer alias of the Enumeration parameter frame (same value reference; 0 z_up, 1 ned) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set frame itself" causality="local" variability="fixed" initial="calculated">
+    <ScalarVariable name="frame_as_integer" valueReference="161" description="Integer alias of the Enumeration parameter frame (same value reference; 0 z_up, 1 ned) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set frame itself" causality="local" variability="fixed" initial="calculated">
       <Integer min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="actuation_as_integer" valueReference="157" description="Integer alias of the Enumeration parameter actuation (same value reference; 0 generalized, 1 thrust, 2 rotor_speed, 3 throttle, 4 pwm_linear_in_speed, 5 pwm_linear_in_thrust) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set actuation itself" causality="local" variability="fixed" initial="calculated">
+    <ScalarVariable name="actuation_as_integer" valueReference="162" description="Integer alias of the Enumeration parameter actuation (same value reference; 0 generalized, 1 thrust, 2 rotor_speed, 3 throttle, 4 pwm_linear_in_speed, 5 pwm_linear_in_thrust) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set actuation itself" causality="local" variability="fixed" initial="calculated">
       <Integer min="0" max="5"/>
     </ScalarVariable>
-    <ScalarVariable name="moment_model_as_integer" valueReference="158" description="Integer alias of the Enumeration parameter moment_model (same value reference; 0 small_angle, 1 rigid_body) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set moment_model itself" causality="local" variability="fixed" initial="calculated">
+    <ScalarVariable name="moment_model_as_integer" valueReference="163" description="Integer alias of the Enumeration parameter moment_model (same value reference; 0 small_angle, 1 rigid_body) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set moment_model itself" causality="local" variability="fixed" initial="calculated">
       <Integer min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="layout_as_integer" valueReference="159" description="Integer alias of the Enumeration parameter layout (same value reference; 0 plus, 1 x) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set layout itself" causality="local" variability="fixed" initial="calculated">
+    <ScalarVariable name="layout_as_integer" valueReference="164" description="Integer alias of the Enumeration parameter layout (same value reference; 0 plus, 1 x) for masters that do not support FMI Enumerations, such as libcosim 0.0.6; elsewhere set layout itself" causality="local" variability="fixed" initial="calculated">
       <Integer min="0" max="1"/>
     </ScalarVariable>
   </ModelVariables>
@@ -740,49 +755,55 @@
       <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
       <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
       <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="39" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="40" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="41" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="42" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="39" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="40" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="41" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="42" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

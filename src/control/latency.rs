@@ -138,6 +138,22 @@ impl LatencyIdentifier {
         (self.named >= 1.0).then(|| self.named as usize - 1)
     }
 
+    /// Per channel, the plant's input gain relative to the nominal one as the identified
+    /// latency's regression of `da` on `dv_k` gives it (`None` before a latency is named; 1
+    /// where the command did not move). The slow disturbance is differenced away; the
+    /// commands are known exactly, so sensor noise in `da` does not bias it.
+    pub fn input_gain_ratios(&self) -> Option<[f64; 4]> {
+        let k = self.latency_samples()?;
+        Some(std::array::from_fn(|i| {
+            let power = self.commanded_power[k][i];
+            if power > 0.0 {
+                self.cross[k][i] / power
+            } else {
+                1.0
+            }
+        }))
+    }
+
     /// Whether loaded values are plausible: finite, non-negative powers, a candidate index
     /// in range.
     pub fn is_valid(&self) -> bool {
@@ -205,6 +221,27 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn the_input_gain_is_the_regression_at_the_named_latency() {
+        // The plant's gain relative to the nominal one (the slow disturbance's change leaks in
+        // at 1e-6); sensor noise in `a` scatters it without biasing it (the commands are
+        // known exactly).
+        for (gain, noise, tolerance) in [(1.0 / 3.0, 0.0, 1e-5), (2.0, 0.0, 1e-5), (0.5, 0.5, 0.05)]
+        {
+            let id = feed(2, gain, noise, 3000);
+            let ratios = id.input_gain_ratios().unwrap();
+            for ratio in &ratios[..3] {
+                assert!(
+                    (ratio / gain - 1.0).abs() < tolerance,
+                    "{gain} {noise}: {ratios:?}"
+                );
+            }
+            // The last channel's command never moves: nothing to regress on.
+            assert_eq!(ratios[3], 1.0);
+        }
+        assert_eq!(LatencyIdentifier::default().input_gain_ratios(), None);
     }
 
     #[test]

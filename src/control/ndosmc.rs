@@ -84,17 +84,25 @@ pub const MATCHED_THRUST_BAND: f64 = 0.02;
 /// The altitude channel's index in the per-channel arrays.
 const ALTITUDE: usize = 3;
 
+/// The range the identified input-gain ratios are used within ([`NdoSmc::input_gain_estimate`]):
+/// a quarter to four times the nominal airframe's (the envelope spans a third to twice).
+pub const INPUT_GAIN_RATIO_RANGE: (f64, f64) = (0.25, 4.0);
+
+/// How many times faster than `d_hat'` its limiting rate is filtered
+/// ([`NdoSmc::d_hat_lead_rate`]).
+pub const D_HAT_FAST_RATE_FACTOR: f64 = 4.0;
+
 /// Relative tolerance when a requested time is matched with the controller's time.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
 /// Format version written first by [`NdoSmc::save`].
-const SERIAL_VERSION: f64 = 6.0;
+const SERIAL_VERSION: f64 = 7.0;
 
 /// Number of `f64`s the PID baseline's state takes in [`NdoSmc::save`].
 const PID_SERIALIZED_LEN: usize = 64;
 
 /// Number of `f64`s [`NdoSmc::save`] appends (fixed for a format version).
-pub const SERIALIZED_LEN: usize = 670 + PID_SERIALIZED_LEN;
+pub const SERIALIZED_LEN: usize = 688 + PID_SERIALIZED_LEN;
 
 /// Every parameter of the controller; per-channel arrays are ordered roll, pitch, yaw,
 /// altitude.
@@ -169,6 +177,17 @@ pub struct ControllerConfig {
     /// lengthens with the height's noise ([`NdoSmc::collective_lag_factor`]): the altitude's
     /// bandwidth rule then allows for the lengthened lag. (The FMU sets it.)
     pub collective_lead: bool,
+    /// In [`Mode::Ndosmc`], use what the response to the applied commands tells of the
+    /// plant ([`super::latency`]): the identified latency beyond `measurement_delay` in the
+    /// prediction and the matched residual, and the identified input gains of roll, pitch
+    /// and yaw (relative to the nominal airframe's: another inertia) in the law, the
+    /// prediction and the matched residual. Nothing is used before the evidence is clear.
+    pub plant_identification: bool,
+    /// In [`Mode::Ndosmc`], lead the estimates the law cancels by how old they are: `d_hat`
+    /// by its filtered rate over the sample's age plus a step, the altitude's matched
+    /// estimate by its filtered rate over its filter's lag plus that age (docs/CONTROLLER.md,
+    /// "Plant identification and estimate lead").
+    pub estimate_lead: bool,
 }
 
 impl Default for ControllerConfig {
@@ -210,6 +229,8 @@ impl Default for ControllerConfig {
             thrust_max: f64::INFINITY,
             noise_rate_limit: 0.05,
             collective_lead: false,
+            plant_identification: true,
+            estimate_lead: true,
         }
     }
 }
@@ -243,6 +264,8 @@ impl ControllerConfig {
             // (the bandwidth rule then binds only at steps of tens of milliseconds).
             latency_margin: 0.0,
             noise_rate_limit: 0.0,
+            plant_identification: false,
+            estimate_lead: false,
             ..Self::default()
         }
     }
@@ -441,8 +464,16 @@ pub struct NdoSmc {
     /// sample and after the one before: the law's feed-forward of `d_hat'`.
     d_hat_rate: [f64; 4],
     d_hat_rate_before: [f64; 4],
-    /// The evidence on the measurement's latency ([`super::latency`]).
+    /// The evidence on the measurement's latency and the input gains ([`super::latency`]).
     latency: LatencyIdentifier,
+    /// The rate of change of the matched estimate, filtered like it, after the latest
+    /// sample and after the one before: its lead in the law (`estimate_lead`).
+    matched_rate: [f64; 4],
+    matched_rate_before: [f64; 4],
+    /// `d_hat'` filtered [`D_HAT_FAST_RATE_FACTOR`] times faster, after the latest sample and
+    /// the one before: the limit of the lead's rate ([`Self::d_hat_lead_rate`]).
+    d_hat_fast_rate: [f64; 4],
+    d_hat_fast_rate_before: [f64; 4],
 }
 
 impl NdoSmc {
@@ -476,6 +507,10 @@ impl NdoSmc {
             d_hat_rate: [0.0; 4],
             d_hat_rate_before: [0.0; 4],
             latency: LatencyIdentifier::default(),
+            matched_rate: [0.0; 4],
+            matched_rate_before: [0.0; 4],
+            d_hat_fast_rate: [0.0; 4],
+            d_hat_fast_rate_before: [0.0; 4],
         })
     }
 
@@ -512,6 +547,10 @@ impl NdoSmc {
         self.d_hat_rate = [0.0; 4];
         self.d_hat_rate_before = [0.0; 4];
         self.latency = LatencyIdentifier::default();
+        self.matched_rate = [0.0; 4];
+        self.matched_rate_before = [0.0; 4];
+        self.d_hat_fast_rate = [0.0; 4];
+        self.d_hat_fast_rate_before = [0.0; 4];
         // (The state is finite: checked before every restart.)
         let _ = self.pid.reset(measured);
         let x = as_array(measured);
@@ -559,6 +598,8 @@ impl NdoSmc {
         let from = if self.time > self.observer.latest.time {
             self.matched_before = self.matched;
             self.d_hat_rate_before = self.d_hat_rate;
+            self.matched_rate_before = self.matched_rate;
+            self.d_hat_fast_rate_before = self.d_hat_fast_rate;
             Some(self.observer.latest)
         } else {
             self.observer.anchor.filter(|a| self.time > a.time)
@@ -566,6 +607,7 @@ impl NdoSmc {
         let gains = from.as_ref().map(|from| self.filter_gains(&from.noise));
         if let (Some(from), Some(gains)) = (&from, &gains) {
             self.matched = self.matched_update(from, self.time, &measured, gains);
+            self.matched_rate = self.matched_rate_update(from.time, gains);
         }
         // The latency's evidence grows with new samples only (a corrected one would count
         // its interval twice).
@@ -576,22 +618,49 @@ impl NdoSmc {
         }
         self.observer.consume(self.time, &measured);
         if let (Some(from), Some(gains)) = (&from, &gains) {
-            self.d_hat_rate = self.d_hat_rate_update(from, gains);
+            self.d_hat_rate = self.d_hat_rate_update(from, gains, &self.d_hat_rate_before);
+            let fast = gains.map(|g| g * D_HAT_FAST_RATE_FACTOR);
+            self.d_hat_fast_rate =
+                self.d_hat_rate_update(from, &fast, &self.d_hat_fast_rate_before);
         }
         Ok(())
     }
 
+    /// The filtered rate of the matched estimate after its update over the interval from
+    /// `from_time` to now, filtered with the estimate's own gains.
+    fn matched_rate_update(&self, from_time: f64, gain: &[f64; 4]) -> [f64; 4] {
+        let interval = self.time - from_time;
+        if !(self.config.matched_gain > 0.0 && interval > 0.0) {
+            return self.matched_rate_before;
+        }
+        std::array::from_fn(|i| {
+            let blend = -(-gain[i] * interval).exp_m1();
+            let rate = (self.matched[i] - self.matched_before[i]) / interval;
+            let r = self.matched_rate_before[i];
+            if rate.is_finite() {
+                (r + blend * (rate - r)).clamp(-RESIDUAL_LIMIT, RESIDUAL_LIMIT)
+            } else {
+                r
+            }
+        })
+    }
+
     /// The filtered rate of `d_hat` after the observer's latest update from `from`.
-    fn d_hat_rate_update(&self, from: &ObserverPoint, gain: &[f64; 4]) -> [f64; 4] {
+    fn d_hat_rate_update(
+        &self,
+        from: &ObserverPoint,
+        gain: &[f64; 4],
+        before: &[f64; 4],
+    ) -> [f64; 4] {
         let latest = &self.observer.latest;
         let interval = latest.time - from.time;
         if !(self.config.matched_gain > 0.0 && interval > 0.0) {
-            return self.d_hat_rate_before;
+            return *before;
         }
         std::array::from_fn(|i| {
             let blend = -(-gain[i] * interval).exp_m1();
             let rate = (latest.estimate[i] - from.estimate[i]) / interval;
-            let r = self.d_hat_rate_before[i];
+            let r = before[i];
             if rate.is_finite() {
                 (r + blend * (rate - r)).clamp(-RESIDUAL_LIMIT, RESIDUAL_LIMIT)
             } else {
@@ -613,7 +682,7 @@ impl NdoSmc {
         gain: &[f64; 4],
     ) -> [f64; 4] {
         let interval = time - from.time;
-        let delay = self.config.measurement_delay;
+        let delay = self.delay_in_use();
         let (Some(u), true) = (
             self.applied.mean_over(from.time - delay, time - delay),
             self.config.matched_gain > 0.0 && interval > 0.0,
@@ -625,11 +694,12 @@ impl NdoSmc {
         let (drift, input_gain) = (airframe.drift(&mid), airframe.input_gain(&mid));
         let (before, after) = (as_array(&from.sample), as_array(sample));
         let scale = self.matched_scales(u[3]);
+        let ratio = self.input_gain_ratios();
         std::array::from_fn(|i| {
             let blend = -(-gain[i] * interval).exp_m1();
             let r = rate_index(i);
-            let residual =
-                ((after[r] - before[r]) / interval - (drift[i] + input_gain[i] * u[i])) / scale[i];
+            let applied = drift[i] + input_gain[i] * ratio[i] * u[i];
+            let residual = ((after[r] - before[r]) / interval - applied) / scale[i];
             let m = self.matched_before[i];
             if residual.is_finite() {
                 (m + blend * (residual - m)).clamp(-RESIDUAL_LIMIT, RESIDUAL_LIMIT)
@@ -681,6 +751,89 @@ impl NdoSmc {
             .map_or(0.0, |a| self.observer.latest.time - a.time);
         let samples = self.latency.latency_samples().unwrap_or(0);
         self.config.measurement_delay + samples as f64 * interval.max(0.0)
+    }
+
+    /// The input gains of roll, pitch and yaw relative to the nominal airframe's as the
+    /// response to the applied commands tells them (the regression at the identified
+    /// latency, [`super::latency`]), within [`INPUT_GAIN_RATIO_RANGE`]; 1 until the latency is
+    /// identified, and for the altitude, whose identified gain the height's noise blurs
+    /// (the matched estimate covers the mass).
+    pub fn input_gain_estimate(&self) -> [f64; 4] {
+        let measured = self.latency.input_gain_ratios();
+        let (low, high) = INPUT_GAIN_RATIO_RANGE;
+        std::array::from_fn(|i| match measured {
+            Some(r) if i < 3 && r[i].is_finite() && r[i] > 0.0 => r[i].clamp(low, high),
+            _ => 1.0,
+        })
+    }
+
+    /// [`Self::input_gain_estimate`] where the law uses it (`plant_identification` in
+    /// [`Mode::Ndosmc`]), else 1.
+    fn input_gain_ratios(&self) -> [f64; 4] {
+        if self.identifying() {
+            self.input_gain_estimate()
+        } else {
+            [1.0; 4]
+        }
+    }
+
+    /// The latency the prediction and the matched residual allow for: the identified one
+    /// ([`Self::latency_estimate`]) with `plant_identification` in [`Mode::Ndosmc`], else
+    /// the configured `measurement_delay`.
+    fn delay_in_use(&self) -> f64 {
+        if self.identifying() {
+            self.latency_estimate()
+        } else {
+            self.config.measurement_delay
+        }
+    }
+
+    fn identifying(&self) -> bool {
+        self.config.plant_identification && self.config.mode == Mode::Ndosmc
+    }
+
+    /// How far ahead (s) the estimates are led with `estimate_lead`: the latest sample's age
+    /// (with the latency in use) plus the step the output is held over; 0 without.
+    fn estimate_lead_time(&self) -> f64 {
+        if !(self.config.estimate_lead && self.config.mode == Mode::Ndosmc) {
+            return 0.0;
+        }
+        let taken = self.observer.latest.time - self.delay_in_use();
+        (self.time - taken).max(0.0) + self.last_step
+    }
+
+    /// The rate `d_hat` is led by: of the filtered `d_hat'` and the same filtered
+    /// [`D_HAT_FAST_RATE_FACTOR`] times faster, the smaller in magnitude where they agree in
+    /// sign, else 0 (a slope limiter). After a jump of the disturbance the estimate settles
+    /// while the filtered rate still decays: led by that rate, the estimate overshot the jump
+    /// and the ideal point's yaw recovery went from 0.038 to 0.108 s. The faster rate has
+    /// decayed by then; on a slow wave both agree, and under sensor noise the faster one is
+    /// still smooth (the latest interval's own change was not: it halved the lead at 10 ms).
+    fn d_hat_lead_rate(&self) -> [f64; 4] {
+        let (slow, fast) = (self.d_hat_rate(), self.d_hat_fast_rate);
+        std::array::from_fn(|i| {
+            if slow[i] * fast[i] > 0.0 {
+                slow[i].signum() * slow[i].abs().min(fast[i].abs())
+            } else {
+                0.0
+            }
+        })
+    }
+
+    /// The matched estimate the law cancels at the collective thrust `thrust`
+    /// ([`Self::matched_at`]), the altitude's led by its filtered rate over the filter's
+    /// lag `1/g` plus [`Self::estimate_lead_time`] (the mass's 1 rad/s wave is what it lags
+    /// behind; led in roll, pitch and yaw too, it destabilised the loop: docs/CONTROLLER.md).
+    fn matched_in_law(&self, thrust: f64) -> [f64; 4] {
+        let mut matched = self.matched_at(thrust);
+        let lead = self.estimate_lead_time();
+        if lead > 0.0 {
+            let gain = self.filter_gains(&self.observer.latest.noise)[ALTITUDE];
+            if gain > 0.0 {
+                matched[ALTITUDE] += (1.0 / gain + lead) * self.matched_rate[ALTITUDE];
+            }
+        }
+        matched
     }
 
     /// The factors by which the stored matched estimate is scaled at the collective thrust
@@ -1057,7 +1210,7 @@ impl NdoSmc {
     /// alone.
     fn plant_state_now(&self, d_hat: &[f64; 4]) -> (State, f64) {
         let latest = &self.observer.latest;
-        let taken = latest.time - self.config.measurement_delay;
+        let taken = latest.time - self.delay_in_use();
         let age = (self.time - taken).max(0.0);
         let tolerance = TIME_TOLERANCE * (1.0 + self.time.abs());
         let fresh = self.time - latest.time <= self.last_step + tolerance;
@@ -1078,6 +1231,7 @@ impl NdoSmc {
             return (latest.sample, age);
         }
         let airframe = &self.config.airframe;
+        let ratio = self.input_gain_ratios();
         let mut x = *as_array(&latest.sample);
         let mut from = taken;
         for interval in &intervals[first..] {
@@ -1090,10 +1244,10 @@ impl NdoSmc {
             // which is what each channel is over one interval.
             let state = from_array(x);
             let (drift, gain) = (airframe.drift(&state), airframe.input_gain(&state));
-            let matched = self.matched_at(interval.u[3]);
+            let matched = self.matched_in_law(interval.u[3]);
             for i in 0..N_CHANNELS {
                 let (p, r) = (position_index(i), rate_index(i));
-                let accel = drift[i] + gain[i] * interval.u[i] + matched[i];
+                let accel = drift[i] + gain[i] * ratio[i] * interval.u[i] + matched[i];
                 x[p] += horizon * (x[r] + d_hat[i]) + 0.5 * horizon * horizon * accel;
                 x[r] += horizon * accel;
             }
@@ -1115,6 +1269,11 @@ impl NdoSmc {
         let gains = config.tracking_gains();
         let nominal = self.nominal.control(self.time, &reference_model, &gains)?;
         let d_hat = self.estimate_in_use();
+        let lead = self.estimate_lead_time();
+        let d_rate = self.d_hat_lead_rate();
+        // The estimate is the mean over the last sample interval: led by its rate over its
+        // age, the kinematic cancellation is where the disturbance is now.
+        let d_hat: [f64; 4] = std::array::from_fn(|i| d_hat[i] + lead * d_rate[i]);
         let (x, sample_age) = self.plant_state_now(&d_hat);
         if config.mode == Mode::Pid {
             let command = self.pid.output(&x, &reference)?;
@@ -1205,6 +1364,7 @@ impl NdoSmc {
         let config = &self.config;
         let airframe = &config.airframe;
         let (drift, gain) = (airframe.drift(x), checked_input_gain(airframe, x)?);
+        let ratio = self.input_gain_ratios();
         let x = as_array(x);
         // Target position, rate and acceleration per channel.
         let (position, rate, accel): ([f64; 4], [f64; 4], [f64; 4]) = match target {
@@ -1224,7 +1384,7 @@ impl NdoSmc {
         };
         let mut delta = [0.0; 4];
         let mut equivalent = [0.0; 4];
-        let (matched, d_rate) = (self.matched_at(thrust), self.d_hat_rate());
+        let (matched, d_rate) = (self.matched_in_law(thrust), self.d_hat_rate());
         for i in 0..N_CHANNELS {
             let (p, r) = (position_index(i), rate_index(i));
             // The surface slope within the bandwidth (a third of the crossover).
@@ -1268,7 +1428,7 @@ impl NdoSmc {
                 config.max_switching_slope[i],
                 gain_cap(i),
             );
-            (equivalent[i] - reaching) / gain[i]
+            (equivalent[i] - reaching) / (gain[i] * ratio[i])
         });
         Ok(LawOutput { u, delta, gain: k })
     }
@@ -1328,6 +1488,10 @@ impl NdoSmc {
         w.values(&self.matched_before);
         w.values(&self.d_hat_rate);
         w.values(&self.d_hat_rate_before);
+        w.values(&self.matched_rate);
+        w.values(&self.matched_rate_before);
+        w.values(&self.d_hat_fast_rate);
+        w.values(&self.d_hat_fast_rate_before);
         w.values(&self.shaper.value);
         w.values(&self.shaper.rate);
         let latency = &self.latency;
@@ -1423,6 +1587,10 @@ impl NdoSmc {
         controller.matched_before = r.array()?;
         controller.d_hat_rate = r.array()?;
         controller.d_hat_rate_before = r.array()?;
+        controller.matched_rate = r.array()?;
+        controller.matched_rate_before = r.array()?;
+        controller.d_hat_fast_rate = r.array()?;
+        controller.d_hat_fast_rate_before = r.array()?;
         controller.shaper = Shaper {
             value: r.array()?,
             rate: r.array()?,
@@ -1517,6 +1685,8 @@ fn write_config(w: &mut Writer<'_>, c: &ControllerConfig) {
     w.value(c.thrust_max);
     w.value(c.noise_rate_limit);
     w.flag(c.collective_lead);
+    w.flag(c.plant_identification);
+    w.flag(c.estimate_lead);
 }
 
 fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
@@ -1574,6 +1744,8 @@ fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
         thrust_max: r.value()?,
         noise_rate_limit: r.value()?,
         collective_lead: r.flag()?,
+        plant_identification: r.flag()?,
+        estimate_lead: r.flag()?,
     })
 }
 

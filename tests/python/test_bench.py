@@ -300,3 +300,35 @@ def test_ecos_native_master(plant_fmu: Path, controller_fmu: Path) -> None:
     run = bench.run_ecos(plant_fmu, controller_fmu, STOP, 1e-3)
     assert run.loop_s > 0
     assert math.isfinite(run.setup_s)
+
+
+def test_numpy_port_identifies_the_plant_as_the_fmu_does(
+    master: ClosedLoopMaster, port_metadata: dict[str, Any]
+) -> None:
+    # The identifier names a latency after a second of evidence, past the drift cases'
+    # horizon: here twice the nominal inertia at 5 ms, long enough for the input gains of
+    # roll, pitch and yaw to be identified (about 1/2) and used in the law.
+    starts = port_metadata["plant"]
+    plant = BASE_PLANT | {n: 2.0 * float(starts[n]) for n in ("Ixx", "Iyy", "Izz")}
+    step, stop = 5e-3, 1.6
+    times, steps = _time_grid(0.0, stop, step, accumulate=False)
+    runs = {}
+    for identify in (True, False):
+        controller = {"plant_identification": identify}
+        runs[identify] = master.run(
+            step=step,
+            stop=stop,
+            record=list(pymodel.SIM_COLUMNS),
+            plant_params=plant,
+            controller_params=controller,
+            progress=False,
+        )
+        ported = pymodel.simulate(times, steps, port_metadata, plant, controller)
+        fmus = runs[identify]
+        drift = {
+            c: float(np.max(np.abs(ported[:, i] - fmus[c]))) for i, c in enumerate(fmus.columns)
+        }
+        bad = {c: d for c, d in drift.items() if d >= PORT_TOLERANCE}
+        assert not bad, (identify, bad)
+    moved = max(float(np.max(np.abs(runs[True][c] - runs[False][c]))) for c in runs[True].columns)
+    assert moved > 1e3 * PORT_TOLERANCE, moved

@@ -64,3 +64,53 @@ def test_the_plants_latency_is_identified(
     # plant's, and that from the onset of the disturbance at 6 s at the latest.
     assert np.all((np.abs(estimate - truth) < 1e-9) | (np.abs(estimate) < 1e-12))
     assert np.all(np.abs(estimate[t >= 6.5] - truth) < 1e-9)
+
+
+@pytest.mark.parametrize("identify", [True, False])
+def test_the_identified_plant_meets_the_steady_bar_at_5_ms(
+    dist_paths: dict[str, Path], identify: bool
+) -> None:
+    # 5 ms, 2 samples of latency, 3x the nominal inertia: the envelope's hardest 5 ms corner
+    # for the attitude. With the latency and the input gains identified (the defaults) every
+    # channel meets Table 2's steady bar; told not to use them, the same controller misses it.
+    step = 5e-3
+    point: dict[str, Any] = {
+        "mode": "ndosmc",
+        "scenario": "paper",
+        "order": "gauss-seidel",
+        "step": step,
+        "latency": 2,
+        "mass_factor": 1.0,
+        "inertia_factor": 3.0,
+        "stop": 20.0,
+        "plant_fmu": str(dist_paths["plant"]),
+        "controller_fmu": str(dist_paths["controller"]),
+        "controller_extra": {"plant_identification": identify},
+        "seed": None,
+    }
+    plant, controller, _ = _parameters(point)
+    channels = ("phi", "theta", "psi", "z")
+    gains = [f"input_gain_estimate{i}" for i in (1, 2, 3)]
+    with ClosedLoopMaster(dist_paths["plant"], dist_paths["controller"]) as master:
+        res = master.run(
+            step=step,
+            stop=20.0,
+            order="gauss-seidel",
+            plant_params=plant,
+            controller_params=controller,
+            control_outputs=list(ROTOR_COMMANDS),
+            record=[*(f"true_{c}" for c in channels), *(f"{c}_ref" for c in channels), *gains],
+            progress=False,
+            on_log=lambda *_: None,
+        )
+    last = res.time >= res.time[-1] - 5.0
+    steady = max(float(np.max(np.abs(res[f"true_{c}"] - res[f"{c}_ref"])[last])) for c in channels)
+    # The estimate is a reading either way: the nominal inertia over the plant's, 1/3 (the
+    # paper's inertia varies by a few per cent, eq. 38).
+    later = res.time >= 6.5
+    for g in gains:
+        assert np.all(np.abs(res[g][later] - 1.0 / 3.0) < 0.05 / 3.0), g
+    if identify:
+        assert steady <= 1e-3, steady
+    else:
+        assert steady > 1e-3, steady

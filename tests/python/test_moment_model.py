@@ -27,10 +27,17 @@ MODELS = ("small_angle", "rigid_body")
 
 
 def _envelope_point(
-    plant_fmu: Path, controller_fmu: Path, model: str, step: float, latency: int, inertia: float
+    plant_fmu: Path,
+    controller_fmu: Path,
+    model: str,
+    step: float,
+    latency: int,
+    inertia: float,
+    identify: bool = True,
 ) -> dict[str, Any]:
     """One envelope flight (the paper's scenario: its reference, eq. 37 from 6 s, eq. 38) on
-    the Newton-Euler Quadrotor at rotor level, with the moment model ``model``."""
+    the Newton-Euler Quadrotor at rotor level, with the moment model ``model`` (and the
+    controller's plant identification on or off)."""
     plant_info = metadata.plant_info(plant_fmu)
     ctrl_info = metadata.controller_info(controller_fmu)
     row = run_point(
@@ -46,7 +53,8 @@ def _envelope_point(
             "plant_fmu": str(plant_fmu),
             "controller_fmu": str(controller_fmu),
             "controller_extra": {
-                "moment_model": metadata.enumeration_of(ctrl_info, "moment_model")[model]
+                "moment_model": metadata.enumeration_of(ctrl_info, "moment_model")[model],
+                "plant_identification": identify,
             },
             "plant_extra": {
                 "rigid_body": metadata.enumeration_of(plant_info, "rigid_body")["newton_euler"]
@@ -64,11 +72,14 @@ def _steady(row: dict[str, Any]) -> dict[str, float]:
 def test_on_the_newton_euler_plant_the_exact_moments_keep_the_rotors_off_their_limits(
     plant_fmu: Path, controller_fmu: Path
 ) -> None:
-    # 5 ms step and sample, 2 samples of unknown latency, half the nominal inertia: l*U's
-    # coupling error at 1 rad of pitch drives the loop into the rotor limits and the vehicle
-    # off its reference (measured: 40 % of the steps at a limit, steady error 0.55 rad); the
-    # exact map flies it (0.35 %, 2.2e-3).
-    rows = {m: _envelope_point(plant_fmu, controller_fmu, m, 5e-3, 2, 0.5) for m in MODELS}
+    # 5 ms step and sample, 2 samples of latency, half the nominal inertia. The moment map
+    # alone (plant identification off): l*U's coupling error at 1 rad of pitch drives the loop
+    # into the rotor limits and the vehicle off its reference (measured: 41 % of the steps at
+    # a limit, steady error 0.6 rad); the exact map flies it (0.1 %, 2.3e-3).
+    rows = {
+        m: _envelope_point(plant_fmu, controller_fmu, m, 5e-3, 2, 0.5, identify=False)
+        for m in MODELS
+    }
     small, exact = rows["small_angle"], rows["rigid_body"]
     print({m: (r["saturated_fraction"], _steady(r)) for m, r in rows.items()})
     assert small["saturated_fraction"] > 0.1
@@ -77,21 +88,27 @@ def test_on_the_newton_euler_plant_the_exact_moments_keep_the_rotors_off_their_l
         assert error <= _steady(small)[c], c
     assert max(_steady(exact).values()) < 5e-3
     assert exact["commands_within_limits"]
+    # With the defaults the identified input gains absorb l*U's error too: both maps fly it
+    # within Table 2's steady bar (measured 0.08 % at a limit, 7.2e-4 and 6.3e-4).
+    for m in MODELS:
+        row = _envelope_point(plant_fmu, controller_fmu, m, 5e-3, 2, 0.5)
+        assert row["saturated_fraction"] < 0.01, m
+        assert max(_steady(row).values()) < 1e-3, m
 
 
-def test_at_the_nominal_point_the_exact_moments_saturate_less_and_track_closer(
+def test_at_the_nominal_point_both_moment_models_fly_and_the_exact_one_tracks_closer(
     plant_fmu: Path, controller_fmu: Path
 ) -> None:
     # 1 ms, no latency, nominal airframe: both fly; the rotors touch a limit after the
-    # disturbance's onset for 25 steps either way (measured 0.13 % of the steps after the
+    # disturbance's onset for 24-25 steps either way (measured 0.13 % of the steps after the
     # first second; before the thrust floor the onset drove them all to zero: 0.58 % with l*U,
     # 0.40 % exact) and the attitude's steady error of the last 5 s is smaller with the exact
     # moments.
     rows = {m: _envelope_point(plant_fmu, controller_fmu, m, 1e-3, 0, 1.0) for m in MODELS}
     small, exact = rows["small_angle"], rows["rigid_body"]
     print({m: (r["saturated_fraction_after_1s"], _steady(r)) for m, r in rows.items()})
-    assert exact["saturated_fraction"] <= small["saturated_fraction"]
-    assert exact["saturated_fraction_after_1s"] < 5e-3
+    for row in (small, exact):
+        assert row["saturated_fraction_after_1s"] < 5e-3
     for c in ("phi", "theta", "psi"):
         assert _steady(exact)[c] < 0.9 * _steady(small)[c], c
     assert _steady(exact)["z"] <= _steady(small)["z"] * (1 + 1e-3)

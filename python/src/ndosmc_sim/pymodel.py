@@ -124,7 +124,7 @@ _GAINS = (
 CONTROLLER_PARAMETERS: tuple[str, ...] = (
     *("mode", "switching", "use_external_reference", "predict_stale_samples", "output_timing"),
     *("measurement_delay", "latency_margin", "matched_observer_gain", "reference_shaper"),
-    "noise_rate_limit",
+    *("noise_rate_limit", "plant_identification", "estimate_lead"),
     *(f"{g}{i}" for g in _SHAPER for i in range(1, 5)),
     *(f"{g}{i}" for g in _GAINS for i in range(1, 5)),
     *("m", "g", "Jr", "Ixx", "Iyy", "Izz", "l", "omega_r", "sampled_gain_limit"),
@@ -611,6 +611,8 @@ class _Config:
     matched_gain: float
     noise_rate_limit: float
     reference_shaper: bool
+    plant_identification: bool
+    estimate_lead: bool
     shaper_frequency: tuple[float, ...]
     shaper_rate_max: tuple[float, ...]
     shaper_accel_max: tuple[float, ...]
@@ -665,6 +667,8 @@ class NdoSmcModel:
             matched_gain=float(p["matched_observer_gain"]),
             noise_rate_limit=float(p["noise_rate_limit"]),
             reference_shaper=bool(p["reference_shaper"]),
+            plant_identification=bool(p["plant_identification"]),
+            estimate_lead=bool(p["estimate_lead"]),
             shaper_frequency=tuple(_channels(p, "shaper_frequency").tolist()),
             shaper_rate_max=tuple(_channels(p, "shaper_rate_max").tolist()),
             shaper_accel_max=tuple(_channels(p, "shaper_accel_max").tolist()),
@@ -702,6 +706,13 @@ class NdoSmcModel:
         self.matched_before = np.zeros(4)
         self.d_hat_rate = np.zeros(4)
         self.d_hat_rate_before = np.zeros(4)
+        #: the matched estimate's filtered rate, d_hat' filtered D_HAT_FAST_RATE_FACTOR times
+        #: faster (the lead's limit), each after the latest sample and the one before
+        self.matched_rate = np.zeros(4)
+        self.matched_rate_before = np.zeros(4)
+        self.d_hat_fast_rate = np.zeros(4)
+        self.d_hat_fast_rate_before = np.zeros(4)
+        self.latency = LatencyIdentifier()
         #: the reference shaper's values and rates per channel
         self.shaper_value = [0.0] * 4
         self.shaper_rate = [0.0] * 4
@@ -843,6 +854,11 @@ class NdoSmcModel:
         self.matched_before = np.zeros(4)
         self.d_hat_rate = np.zeros(4)
         self.d_hat_rate_before = np.zeros(4)
+        self.matched_rate = np.zeros(4)
+        self.matched_rate_before = np.zeros(4)
+        self.d_hat_fast_rate = np.zeros(4)
+        self.d_hat_fast_rate_before = np.zeros(4)
+        self.latency = LatencyIdentifier()
         self.shaper_value = measured[0::2].tolist()
         self.shaper_rate = measured[1::2].tolist()
 
@@ -862,6 +878,8 @@ class NdoSmcModel:
         if self.time > self.latest.time:
             self.matched_before = self.matched
             self.d_hat_rate_before = self.d_hat_rate
+            self.matched_rate_before = self.matched_rate
+            self.d_hat_fast_rate_before = self.d_hat_fast_rate
             start = self.latest
         elif self.anchor is not None and self.time > self.anchor.time:
             start = self.anchor
@@ -869,6 +887,11 @@ class NdoSmcModel:
             start = None
         if start is not None:
             self.matched = self._matched_update(start, self.time, measured)
+            self.matched_rate = self._matched_rate_update(start)
+        # the latency's evidence grows with new samples only
+        if self.time > self.latest.time:
+            values = self._latency_values(self.latest, self.time, measured)
+            self.latency.update(values, self.time - self.latest.time)
         if self.time > self.latest.time:
             self.anchor = self.latest
             self.latest = self._update(self.latest, self.time, measured)
@@ -879,7 +902,10 @@ class NdoSmcModel:
                 self.time, measured, self.latest.estimate, self.latest.noise
             )
         if start is not None:
-            self.d_hat_rate = self._d_hat_rate_update(start)
+            self.d_hat_rate = self._d_hat_rate_update(start, 1.0, self.d_hat_rate_before)
+            self.d_hat_fast_rate = self._d_hat_rate_update(
+                start, D_HAT_FAST_RATE_FACTOR, self.d_hat_fast_rate_before
+            )
 
     def _channel_bandwidths(self, noise: NoiseTrack) -> list[float]:
         """``NdoSmc::channel_bandwidths``: within three times the noise-limited slope. (Its
@@ -925,7 +951,7 @@ class NdoSmcModel:
         interval = time - start.time
         if not (self.cfg.matched_gain > 0.0 and interval > 0.0):
             return self.matched_before
-        delay = self.cfg.measurement_delay
+        delay = self._delay_in_use()
         u = self._mean_over(start.time - delay, time - delay)
         if u is None:
             return self.matched_before
@@ -933,22 +959,118 @@ class NdoSmcModel:
         drift, input_gain = _drift_gain(self.cfg.coef, mid.tolist())
         blend = np.array([-math.expm1(-g * interval) for g in gains])
         scale = self._matched_scales(float(u[3]))
+        ratio = self._input_gain_ratios()
         residual = (
-            (sample[1::2] - start.sample[1::2]) / interval - (drift + input_gain * u)
+            (sample[1::2] - start.sample[1::2]) / interval - (drift + input_gain * ratio * u)
         ) / scale
         m = self.matched_before
         return _filtered(m, blend, residual, RESIDUAL_LIMIT)
 
-    def _d_hat_rate_update(self, start: ObserverPoint) -> np.ndarray:
-        """The filtered rate of ``d_hat`` after the observer's update from ``start``."""
+    def _matched_rate_update(self, start: ObserverPoint) -> np.ndarray:
+        """The matched estimate's rate after its update from ``start``, filtered with its own
+        gains."""
         gains = self._observer_filter_gains(start.noise)
+        interval = self.time - start.time
+        if not (self.cfg.matched_gain > 0.0 and interval > 0.0):
+            return self.matched_rate_before
+        blend = np.array([-math.expm1(-g * interval) for g in gains])
+        rate = (self.matched - self.matched_before) / interval
+        return _filtered(self.matched_rate_before, blend, rate, RESIDUAL_LIMIT)
+
+    def _d_hat_rate_update(
+        self, start: ObserverPoint, factor: float, before: np.ndarray
+    ) -> np.ndarray:
+        """The rate of ``d_hat`` after the observer's update from ``start``, filtered with the
+        matched observer's gains times ``factor`` from ``before``."""
+        gains = self._observer_filter_gains(start.noise)
+        if factor != 1.0:
+            gains = [g * factor for g in gains]
         latest = self.latest
         interval = latest.time - start.time
         if not (self.cfg.matched_gain > 0.0 and interval > 0.0):
-            return self.d_hat_rate_before
+            return before
         blend = np.array([-math.expm1(-g * interval) for g in gains])
         rate = (latest.estimate - start.estimate) / interval
-        return _filtered(self.d_hat_rate_before, blend, rate, RESIDUAL_LIMIT)
+        return _filtered(before, blend, rate, RESIDUAL_LIMIT)
+
+    def _latency_values(
+        self, start: ObserverPoint, time: float, sample: np.ndarray
+    ) -> tuple[list[float], list[list[float]]] | None:
+        """``NdoSmc::latency_values``: the measured mean rate acceleration minus the nominal
+        drift, and the nominal input gain times the mean command shifted by each candidate
+        latency; ``None`` where the history does not reach back."""
+        interval = time - start.time
+        if math.isnan(interval) or interval <= 0.0:
+            return None
+        mid = (start.sample + sample) * 0.5
+        drift, input_gain = _drift_gain(self.cfg.coef, mid.tolist())
+        measured = ((sample[1::2] - start.sample[1::2]) / interval - drift).tolist()
+        commanded = []
+        for k in range(LATENCY_CANDIDATES):
+            delay = self.cfg.measurement_delay + k * interval
+            u = self._mean_over(start.time - delay, time - delay)
+            if u is None:
+                return None
+            commanded.append((input_gain * u).tolist())
+        return measured, commanded
+
+    def _identifying(self) -> bool:
+        return self.cfg.plant_identification and self.cfg.mode == "ndosmc"
+
+    def latency_estimate(self) -> float:
+        """``NdoSmc::latency_estimate``: the configured delay plus the identified samples."""
+        interval = 0.0 if self.anchor is None else self.latest.time - self.anchor.time
+        samples = self.latency.latency_samples()
+        return self.cfg.measurement_delay + (samples or 0) * max(interval, 0.0)
+
+    def input_gain_estimate(self) -> np.ndarray:
+        """``NdoSmc::input_gain_estimate``: roll, pitch and yaw's identified input-gain ratios
+        within INPUT_GAIN_RATIO_RANGE, 1 before a latency is named and for the altitude."""
+        measured = self.latency.input_gain_ratios()
+        low, high = INPUT_GAIN_RATIO_RANGE
+        out = np.ones(4)
+        if measured is not None:
+            for i in range(3):
+                r = measured[i]
+                if math.isfinite(r) and r > 0.0:
+                    out[i] = min(max(r, low), high)
+        return out
+
+    def _input_gain_ratios(self) -> np.ndarray:
+        return self.input_gain_estimate() if self._identifying() else _ONES4
+
+    def _delay_in_use(self) -> float:
+        return self.latency_estimate() if self._identifying() else self.cfg.measurement_delay
+
+    def _estimate_lead_time(self) -> float:
+        if not (self.cfg.estimate_lead and self.cfg.mode == "ndosmc"):
+            return 0.0
+        taken = self.latest.time - self._delay_in_use()
+        return max(self.time - taken, 0.0) + self.last_step
+
+    def _d_hat_lead_rate(self) -> np.ndarray:
+        """``NdoSmc::d_hat_lead_rate``: the slope limiter of the filtered and the faster
+        filtered ``d_hat'``."""
+        slow = self.d_hat_rate if self.cfg.mode == "ndosmc" else _ZEROS4
+        fast = self.d_hat_fast_rate
+        out = np.zeros(4)
+        for i in range(4):
+            a, b = float(slow[i]), float(fast[i])
+            if a * b > 0.0:
+                out[i] = math.copysign(min(abs(a), abs(b)), a)
+        return out
+
+    def _matched_in_law(self, thrust: float) -> np.ndarray:
+        """``NdoSmc::matched_in_law``: the altitude's matched estimate led by its rate over
+        the filter's lag plus the estimates' lead time."""
+        matched = self._matched_at(thrust)
+        lead = self._estimate_lead_time()
+        if lead > 0.0:
+            gain = self._observer_filter_gains(self.latest.noise)[3]
+            if gain > 0.0:
+                matched = matched.copy()
+                matched[3] += (1.0 / gain + lead) * self.matched_rate[3]
+        return matched
 
     def _bandwidth_at(self, step: float) -> float:
         if step > 0.0:
@@ -1069,7 +1191,7 @@ class NdoSmcModel:
 
     def _state_now(self, d_hat: np.ndarray) -> tuple[np.ndarray, float]:
         latest = self.latest
-        taken = latest.time - self.cfg.measurement_delay
+        taken = latest.time - self._delay_in_use()
         age = max(self.time - taken, 0.0)
         tolerance = TIME_TOLERANCE * (1.0 + abs(self.time))
         fresh = self.time - latest.time <= self.last_step + tolerance
@@ -1085,6 +1207,7 @@ class NdoSmcModel:
         if not covered:
             return latest.sample, age
         x = latest.sample.copy()
+        ratio = self._input_gain_ratios()
         start = taken
         for begin, end, u in applied[first:]:
             horizon = end - max(start, begin)
@@ -1092,7 +1215,7 @@ class NdoSmcModel:
             if horizon <= 0.0:
                 continue
             drift, gain = _drift_gain(self.cfg.coef, x.tolist())
-            accel = drift + gain * u + self._matched_at(float(u[3]))
+            accel = drift + gain * ratio * u + self._matched_in_law(float(u[3]))
             x[0::2] += horizon * (x[1::2] + d_hat) + 0.5 * horizon * horizon * accel
             x[1::2] += horizon * accel
         if not np.all(np.isfinite(x)):
@@ -1144,6 +1267,8 @@ class NdoSmcModel:
         ref = _reference_at(self._reference_over(self.last_step), self.time)
         u_n, s, drift_n, gain_n = self._tracking(self.nominal, ref)
         d_hat = self.latest.estimate if cfg.mode == "ndosmc" else np.zeros(4)
+        # led over its age by the limited rate (0 without estimate_lead)
+        d_hat = d_hat + self._estimate_lead_time() * self._d_hat_lead_rate()
         x, age = self._state_now(d_hat)
         xs = x.tolist()
         _checked_gain(cfg.coef, xs)
@@ -1179,7 +1304,7 @@ class NdoSmcModel:
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The actual-system law with the matched estimate at ``thrust``: ``(u, delta, K)``."""
         cfg = self.cfg
-        matched = self._matched_at(float(thrust))
+        matched = self._matched_in_law(float(thrust))
         d_rate = self.d_hat_rate if cfg.mode == "ndosmc" else _ZEROS4
         # the loop's bandwidth per channel within the noise limit; the surface slope within a
         # third of it
@@ -1215,10 +1340,104 @@ class NdoSmcModel:
         else:
             gain_cap = np.zeros(4)
         reaching = self._reaching(k, delta, gain_cap)
-        return (equivalent - reaching) / gain, delta, k
+        return (equivalent - reaching) / (gain * self._input_gain_ratios()), delta, k
 
 
 _ZEROS4 = np.zeros(4)
+_ONES4 = np.ones(4)
+#: ndosmc.rs INPUT_GAIN_RATIO_RANGE and D_HAT_FAST_RATE_FACTOR
+INPUT_GAIN_RATIO_RANGE = (0.25, 4.0)
+D_HAT_FAST_RATE_FACTOR = 4.0
+#: latency.rs LATENCY_CANDIDATES, LATENCY_WINDOW, LATENCY_EVIDENCE_TIME, LATENCY_DEPTH,
+#: LATENCY_GAP
+LATENCY_CANDIDATES = 4
+LATENCY_WINDOW = 2.0
+LATENCY_EVIDENCE_TIME = 1.0
+LATENCY_DEPTH = 0.05
+LATENCY_GAP = 0.25
+
+
+class LatencyIdentifier:
+    """``control::latency::LatencyIdentifier``: running means of ``da dv_k``, ``dv_k^2`` and
+    ``da^2`` per candidate latency and channel, and the candidate they name."""
+
+    def __init__(self) -> None:
+        self.measured = [0.0] * 4
+        self.commanded = [[0.0] * 4 for _ in range(LATENCY_CANDIDATES)]
+        self.measured_power = [0.0] * 4
+        self.cross = [[0.0] * 4 for _ in range(LATENCY_CANDIDATES)]
+        self.commanded_power = [[0.0] * 4 for _ in range(LATENCY_CANDIDATES)]
+        self.seen = 0.0
+        self.started = False
+        self.named = 0.0
+
+    def update(self, values: tuple[list[float], list[list[float]]] | None, interval: float) -> None:
+        usable = values is not None and all(
+            math.isfinite(x) for x in (*values[0], *(v for row in values[1] for v in row))
+        )
+        if values is None or not usable or not (math.isfinite(interval) and interval > 0.0):
+            self.started = False
+            return
+        measured, commanded = values
+        if self.started:
+            blend = -math.expm1(-interval / LATENCY_WINDOW)
+            power = list(self.measured_power)
+            cross = [list(row) for row in self.cross]
+            cpower = [list(row) for row in self.commanded_power]
+            for i in range(4):
+                da = measured[i] - self.measured[i]
+                power[i] += blend * (da * da - power[i])
+                for k in range(LATENCY_CANDIDATES):
+                    dv = commanded[k][i] - self.commanded[k][i]
+                    cross[k][i] += blend * (da * dv - cross[k][i])
+                    cpower[k][i] += blend * (dv * dv - cpower[k][i])
+            every = (
+                *power,
+                *(v for row in cross for v in row),
+                *(v for row in cpower for v in row),
+            )
+            if all(math.isfinite(v) for v in every):
+                self.measured_power, self.cross, self.commanded_power = power, cross, cpower
+                self.seen = min(self.seen + interval, 1e9)
+        self.measured = list(measured)
+        self.commanded = [list(row) for row in commanded]
+        self.started = True
+        if self.seen >= LATENCY_EVIDENCE_TIME:
+            scores = self.scores()
+            best = 0
+            for k in range(1, LATENCY_CANDIDATES):
+                if scores[k] >= scores[best]:  # max_by: the last of equal maxima
+                    best = k
+            lowest = min(scores)
+            depth = scores[best] - lowest
+            gap = min(scores[best] - scores[k] for k in range(LATENCY_CANDIDATES) if k != best)
+            if depth >= LATENCY_DEPTH and gap >= LATENCY_GAP * depth:
+                self.named = float(best + 1)
+
+    def scores(self) -> list[float]:
+        scores = [0.0] * LATENCY_CANDIDATES
+        for i in range(4):
+            for k in range(LATENCY_CANDIDATES):
+                power = self.measured_power[i] * self.commanded_power[k][i]
+                if power > 0.0:
+                    scores[k] += self.cross[k][i] * self.cross[k][i] / power
+        return scores
+
+    def latency_samples(self) -> int | None:
+        return int(self.named) - 1 if self.named >= 1.0 else None
+
+    def input_gain_ratios(self) -> list[float] | None:
+        k = self.latency_samples()
+        if k is None:
+            return None
+        return [
+            self.cross[k][i] / self.commanded_power[k][i]
+            if self.commanded_power[k][i] > 0.0
+            else 1.0
+            for i in range(4)
+        ]
+
+
 #: observer.rs ESTIMATE_LIMIT, ndosmc.rs RESIDUAL_LIMIT and MATCHED_THRUST_SCALE_MIN
 ESTIMATE_LIMIT = 100.0
 #: observer.rs NOISE_WINDOW

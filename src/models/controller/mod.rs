@@ -354,6 +354,14 @@ impl ControllerFmu {
             .map_or(self.config.measurement_delay, NdoSmc::latency_estimate)
     }
 
+    /// The output `input_gain_estimate` of `axis`: the controller's identified input-gain
+    /// ratio, 1 before initialization.
+    fn input_gain_estimate(&self, axis: usize) -> f64 {
+        self.controller
+            .as_ref()
+            .map_or(1.0, |c| c.input_gain_estimate()[axis])
+    }
+
     /// Whether the motor lead acts: a target faster than the motors' slower time constant.
     fn lead_is_active(&self) -> bool {
         let motor = &self.rotors.motor;

@@ -126,7 +126,8 @@ crate::fmu_variables! {
         /// over l), U4 total thrust
         U[4]: output Real unit("N") range(-FORCE_LIMIT, FORCE_LIMIT)
             each(&["roll", "pitch", "yaw", "total thrust"]) deps(all_inputs) => { output.u };
-        /// Observer estimate of the mismatched disturbance d
+        /// Observer estimate of the mismatched disturbance d (with estimate_lead led over its
+        /// age: the value the law uses)
         d_hat[4]: output Real units("rad/s", "rad/s", "rad/s", "m/s") each(CHANNELS)
             deps(phi, dphi, theta, dtheta, psi, dpsi, z, dz) => { output.d_hat };
         /// Roll reference in use
@@ -182,9 +183,15 @@ crate::fmu_variables! {
         /// The measurement's latency as the response to the applied commands tells it:
         /// measurement_delay plus the number of sample intervals (0-3) by which the delayed
         /// commands' changes best correlate with the measured accelerations' changes;
-        /// measurement_delay until the evidence is clear (a reading, not used by the law:
-        /// set measurement_delay to it to have it predicted)
+        /// measurement_delay until the evidence is clear (predicted over with
+        /// plant_identification)
         latency_estimate: output Real unit("s") deps(all_inputs) => { fn latency_estimate };
+        /// Input gain of the plant relative to the nominal airframe's (the nominal inertia
+        /// over the plant's), as the response to the applied commands at latency_estimate
+        /// tells it, within 0.25-4; 1 until the latency is identified (used in the law with
+        /// plant_identification)
+        input_gain_estimate[3]: output Real unit("1") each(AXES) deps(all_inputs)
+            => { fn input_gain_estimate };
         /// Body moments applied: l*U1..l*U3 with moment_model = small_angle, the rigid body's
         /// exact moments with rigid_body
         moment[3]: output Real unit("N.m") each(AXES) deps(all_inputs) => { actuated.moment };
@@ -224,6 +231,14 @@ crate::fmu_variables! {
         /// When the measurement is older than the controller time (Jacobi masters), predict it
         /// forward by its age
         predict_stale_samples: parameter Boolean start(true) => { config.predict_stale_samples };
+        /// Use what the response to the applied commands shows of the plant
+        /// (latency_estimate, input_gain_estimate): the latency in the prediction and the
+        /// matched observer, the roll, pitch and yaw input gains in the law too (NDOSMC;
+        /// docs/CONTROLLER.md, "Plant identification and estimate lead")
+        plant_identification: parameter Boolean start(true) => { config.plant_identification };
+        /// Lead d_hat and the altitude's matched estimate by their filtered rates over how
+        /// old they are (NDOSMC)
+        estimate_lead: parameter Boolean start(true) => { config.estimate_lead };
         /// When the output takes in the measured inputs: predicted (computed in the step that
         /// leads to the communication point from the sample set before it, predicted over
         /// the step with the applied command; the same in every master order) or
