@@ -89,8 +89,15 @@ const ALTITUDE: usize = 3;
 pub const INPUT_GAIN_RATIO_RANGE: (f64, f64) = (0.25, 4.0);
 
 /// How many times faster than `d_hat'` its limiting rate is filtered
-/// ([`NdoSmc::d_hat_lead_rate`]).
-pub const D_HAT_FAST_RATE_FACTOR: f64 = 4.0;
+/// ([`NdoSmc::d_hat_lead_rate`]); 4 kept the ideal point's yaw recovery at 0.090 s (bar 0.1),
+/// 16 brings it back to 0.037 s.
+pub const D_HAT_FAST_RATE_FACTOR: f64 = 16.0;
+
+/// The limiting rate's filter gain times the sample interval, at most: the filter averages at
+/// least 4 samples of sensor noise. As fast as 16x at 10 ms the noisy yaw's RMS rose from
+/// 3.0e-3 to 3.5e-3 (seed 1); within 0.4 3.2e-3 (3.5e-3 over three seeds); within 0.25 3.0e-3,
+/// with the ideal point's yaw recovery at 0.079 s.
+pub const D_HAT_FAST_RATE_SPAN: f64 = 0.25;
 
 /// Relative tolerance when a requested time is matched with the controller's time.
 pub const TIME_TOLERANCE: f64 = 1e-9;
@@ -619,7 +626,7 @@ impl NdoSmc {
         self.observer.consume(self.time, &measured);
         if let (Some(from), Some(gains)) = (&from, &gains) {
             self.d_hat_rate = self.d_hat_rate_update(from, gains, &self.d_hat_rate_before);
-            let fast = gains.map(|g| g * D_HAT_FAST_RATE_FACTOR);
+            let fast = self.d_hat_fast_gains(from.time, gains);
             self.d_hat_fast_rate =
                 self.d_hat_rate_update(from, &fast, &self.d_hat_fast_rate_before);
         }
@@ -633,16 +640,8 @@ impl NdoSmc {
         if !(self.config.matched_gain > 0.0 && interval > 0.0) {
             return self.matched_rate_before;
         }
-        std::array::from_fn(|i| {
-            let blend = -(-gain[i] * interval).exp_m1();
-            let rate = (self.matched[i] - self.matched_before[i]) / interval;
-            let r = self.matched_rate_before[i];
-            if rate.is_finite() {
-                (r + blend * (rate - r)).clamp(-RESIDUAL_LIMIT, RESIDUAL_LIMIT)
-            } else {
-                r
-            }
-        })
+        let rate = std::array::from_fn(|i| (self.matched[i] - self.matched_before[i]) / interval);
+        filter_step(&self.matched_rate_before, &rate, gain, interval)
     }
 
     /// The filtered rate of `d_hat` after the observer's latest update from `from`.
@@ -657,16 +656,8 @@ impl NdoSmc {
         if !(self.config.matched_gain > 0.0 && interval > 0.0) {
             return *before;
         }
-        std::array::from_fn(|i| {
-            let blend = -(-gain[i] * interval).exp_m1();
-            let rate = (latest.estimate[i] - from.estimate[i]) / interval;
-            let r = before[i];
-            if rate.is_finite() {
-                (r + blend * (rate - r)).clamp(-RESIDUAL_LIMIT, RESIDUAL_LIMIT)
-            } else {
-                r
-            }
-        })
+        let rate = std::array::from_fn(|i| (latest.estimate[i] - from.estimate[i]) / interval);
+        filter_step(before, &rate, gain, interval)
     }
 
     /// The matched estimate after the interval from `from` to the new `sample` at `time`:
@@ -695,18 +686,12 @@ impl NdoSmc {
         let (before, after) = (as_array(&from.sample), as_array(sample));
         let scale = self.matched_scales(u[3]);
         let ratio = self.input_gain_ratios();
-        std::array::from_fn(|i| {
-            let blend = -(-gain[i] * interval).exp_m1();
+        let residual = std::array::from_fn(|i| {
             let r = rate_index(i);
             let applied = drift[i] + input_gain[i] * ratio[i] * u[i];
-            let residual = ((after[r] - before[r]) / interval - applied) / scale[i];
-            let m = self.matched_before[i];
-            if residual.is_finite() {
-                (m + blend * (residual - m)).clamp(-RESIDUAL_LIMIT, RESIDUAL_LIMIT)
-            } else {
-                m
-            }
-        })
+            ((after[r] - before[r]) / interval - applied) / scale[i]
+        });
+        filter_step(&self.matched_before, &residual, gain, interval)
     }
 
     /// The latency identifier's values of the interval from `from` to the new `sample` at
@@ -800,6 +785,19 @@ impl NdoSmc {
         }
         let taken = self.observer.latest.time - self.delay_in_use();
         (self.time - taken).max(0.0) + self.last_step
+    }
+
+    /// The gains of the faster `d_hat'` filter over the interval from `from_time` to now:
+    /// [`D_HAT_FAST_RATE_FACTOR`] times the matched observer's `gains`, at most
+    /// [`D_HAT_FAST_RATE_SPAN`] over the interval (so that it still averages a few samples of
+    /// sensor noise at a long step), and never below `gains`.
+    fn d_hat_fast_gains(&self, from_time: f64, gains: &[f64; 4]) -> [f64; 4] {
+        let interval = self.time - from_time;
+        gains.map(|g| {
+            (g * D_HAT_FAST_RATE_FACTOR)
+                .min(D_HAT_FAST_RATE_SPAN / interval)
+                .max(g)
+        })
     }
 
     /// The rate `d_hat` is led by: of the filtered `d_hat'` and the same filtered
@@ -1746,6 +1744,20 @@ fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
         collective_lead: r.flag()?,
         plant_identification: r.flag()?,
         estimate_lead: r.flag()?,
+    })
+}
+
+/// One exact step over `interval` of the first-order filters `y' = gain (target - y)` per
+/// channel from `before`, within [`RESIDUAL_LIMIT`]; `before` where `target` is not finite.
+fn filter_step(before: &[f64; 4], target: &[f64; 4], gain: &[f64; 4], interval: f64) -> [f64; 4] {
+    std::array::from_fn(|i| {
+        let blend = -(-gain[i] * interval).exp_m1();
+        let y = before[i];
+        if target[i].is_finite() {
+            (y + blend * (target[i] - y)).clamp(-RESIDUAL_LIMIT, RESIDUAL_LIMIT)
+        } else {
+            y
+        }
     })
 }
 

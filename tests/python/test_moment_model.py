@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from ndosmc_sim import metadata
-from ndosmc_sim.envelope import CHANNELS, run_point
+from ndosmc_sim.envelope import CHANNELS, point_at, run_point
 from ndosmc_sim.master import CoSimResult
 from ndosmc_sim.ned_quad_x import (
     PWM_INPUTS,
@@ -41,25 +41,20 @@ def _envelope_point(
     plant_info = metadata.plant_info(plant_fmu)
     ctrl_info = metadata.controller_info(controller_fmu)
     row = run_point(
-        {
-            "mode": "ndosmc",
-            "scenario": "paper",
-            "order": "gauss-seidel",
-            "step": step,
-            "latency": latency,
-            "mass_factor": 1.0,
-            "inertia_factor": inertia,
-            "stop": 20.0,
-            "plant_fmu": str(plant_fmu),
-            "controller_fmu": str(controller_fmu),
-            "controller_extra": {
+        point_at(
+            plant_fmu,
+            controller_fmu,
+            step=step,
+            latency=latency,
+            inertia_factor=inertia,
+            controller_extra={
                 "moment_model": metadata.enumeration_of(ctrl_info, "moment_model")[model],
                 "plant_identification": identify,
             },
-            "plant_extra": {
+            plant_extra={
                 "rigid_body": metadata.enumeration_of(plant_info, "rigid_body")["newton_euler"]
             },
-        }
+        )
     )
     assert row["status"] == "ok", (model, row["error"])
     return row

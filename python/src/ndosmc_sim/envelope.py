@@ -143,11 +143,65 @@ def _parameters(point: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, Any
     return plant, controller, float(p["thrust_factor"]) * w_max * w_max
 
 
+def point_at(
+    plant_fmu: str | Path,
+    controller_fmu: str | Path,
+    *,
+    mode: str = "ndosmc",
+    scenario: str = "paper",
+    order: str = "gauss-seidel",
+    step: float = 1e-3,
+    latency: int = 0,
+    mass_factor: float = 1.0,
+    inertia_factor: float = 1.0,
+    stop: float = 20.0,
+    seed: int | None = None,
+    controller_extra: Mapping[str, Any] | None = None,
+    plant_extra: Mapping[str, Any] | None = None,
+) -> dict[str, Any]:
+    """One grid point as :func:`run_point` and :func:`fly` take it (the grid's keys)."""
+    return {
+        "mode": mode,
+        "scenario": scenario,
+        "order": order,
+        "step": step,
+        "latency": latency,
+        "mass_factor": mass_factor,
+        "inertia_factor": inertia_factor,
+        "stop": stop,
+        "plant_fmu": str(plant_fmu),
+        "controller_fmu": str(controller_fmu),
+        "controller_extra": dict(controller_extra or {}),
+        "plant_extra": dict(plant_extra or {}),
+        "seed": seed,
+    }
+
+
+def fly(point: Mapping[str, Any], record: Sequence[str]) -> Any:
+    """The flight of one grid point through the project's master, recording ``record``: a
+    :class:`ndosmc_sim.master.CoSimResult` (raises what the master raises)."""
+    from ndosmc_sim.master import ClosedLoopMaster
+    from ndosmc_sim.real_vehicle import ROTOR_COMMANDS
+
+    plant, controller, _ = _parameters(point)
+    with ClosedLoopMaster(point["plant_fmu"], point["controller_fmu"]) as master:
+        return master.run(
+            step=float(point["step"]),
+            stop=float(point["stop"]),
+            order=point["order"],
+            plant_params=plant,
+            controller_params=controller,
+            control_outputs=list(ROTOR_COMMANDS),
+            record=list(record),
+            progress=False,
+            on_log=lambda *_: None,
+        )
+
+
 def run_point(point: Mapping[str, Any]) -> dict[str, Any]:
     """One flight of the envelope (a Dask task): a table row, never raises."""
     from fmpy.fmi1 import FMICallException
 
-    from ndosmc_sim.master import ClosedLoopMaster
     from ndosmc_sim.metrics import run_metrics
     from ndosmc_sim.real_vehicle import ROTOR_COMMANDS, _TrueSignals
 
@@ -158,25 +212,14 @@ def run_point(point: Mapping[str, Any]) -> dict[str, Any]:
     if point.get("seed") is not None:
         row["seed"] = point["seed"]
     t0 = time.perf_counter()
-    plant, controller, f_max = _parameters(point)
+    _, _, f_max = _parameters(point)
     record = [
         *(f"true_{c}" for c in CHANNELS),
         *(f"{c}_ref" for c in CHANNELS),
         *ROTOR_COMMANDS,
     ]
     try:
-        with ClosedLoopMaster(point["plant_fmu"], point["controller_fmu"]) as master:
-            res = master.run(
-                step=float(point["step"]),
-                stop=float(point["stop"]),
-                order=point["order"],
-                plant_params=plant,
-                controller_params=controller,
-                control_outputs=list(ROTOR_COMMANDS),
-                record=record,
-                progress=False,
-                on_log=lambda *_: None,
-            )
+        res = fly(point, record)
         if point["scenario"] == "takeoff":
             z = res["true_z"]
             row["takeoff_final_error"] = float(abs(z[-1] - TAKEOFF_HEIGHT))

@@ -983,10 +983,11 @@ class NdoSmcModel:
         """The rate of ``d_hat`` after the observer's update from ``start``, filtered with the
         matched observer's gains times ``factor`` from ``before``."""
         gains = self._observer_filter_gains(start.noise)
-        if factor != 1.0:
-            gains = [g * factor for g in gains]
         latest = self.latest
         interval = latest.time - start.time
+        if factor != 1.0:  # NdoSmc::d_hat_fast_gains
+            span = D_HAT_FAST_RATE_SPAN / (self.time - start.time)
+            gains = [max(min(g * factor, span), g) for g in gains]
         if not (self.cfg.matched_gain > 0.0 and interval > 0.0):
             return before
         blend = np.array([-math.expm1(-g * interval) for g in gains])
@@ -1345,9 +1346,10 @@ class NdoSmcModel:
 
 _ZEROS4 = np.zeros(4)
 _ONES4 = np.ones(4)
-#: ndosmc.rs INPUT_GAIN_RATIO_RANGE and D_HAT_FAST_RATE_FACTOR
+#: ndosmc.rs INPUT_GAIN_RATIO_RANGE, D_HAT_FAST_RATE_FACTOR and D_HAT_FAST_RATE_SPAN
 INPUT_GAIN_RATIO_RANGE = (0.25, 4.0)
-D_HAT_FAST_RATE_FACTOR = 4.0
+D_HAT_FAST_RATE_FACTOR = 16.0
+D_HAT_FAST_RATE_SPAN = 0.25
 #: latency.rs LATENCY_CANDIDATES, LATENCY_WINDOW, LATENCY_EVIDENCE_TIME, LATENCY_DEPTH,
 #: LATENCY_GAP
 LATENCY_CANDIDATES = 4
