@@ -117,6 +117,18 @@ impl LatencyIdentifier {
         }
     }
 
+    /// Replaces the latest interval's values by those of a corrected sample over the same
+    /// interval, without adding to the evidence (unusable values restart the differencing).
+    pub fn replace_latest(&mut self, values: Option<([f64; 4], [[f64; 4]; LATENCY_CANDIDATES])>) {
+        match values.filter(|(a, v)| a.iter().chain(v.iter().flatten()).all(|x| x.is_finite())) {
+            Some((measured, commanded)) if self.started => {
+                self.measured = measured;
+                self.commanded = commanded;
+            }
+            _ => self.started = false,
+        }
+    }
+
     /// Each candidate's score: the squared correlation of `da` with `dv_k`, summed over the
     /// channels whose accelerations and commands moved.
     pub fn scores(&self) -> [f64; LATENCY_CANDIDATES] {
@@ -221,6 +233,22 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_corrected_sample_replaces_the_latest_values_without_adding_evidence() {
+        let mut id = feed(1, 1.0, 0.0, 2000);
+        let before = id;
+        let corrected = ([0.5; 4], [[0.25; 4]; LATENCY_CANDIDATES]);
+        id.replace_latest(Some(corrected));
+        assert_eq!((id.measured, id.commanded), corrected);
+        assert_eq!(
+            (id.cross, id.seen, id.started),
+            (before.cross, before.seen, true)
+        );
+        id.replace_latest(Some(([f64::NAN; 4], [[0.0; 4]; LATENCY_CANDIDATES])));
+        assert!(!id.started);
+        assert_eq!(id.cross, before.cross);
     }
 
     #[test]

@@ -93,8 +93,8 @@ pub const INPUT_GAIN_RATIO_RANGE: (f64, f64) = (0.25, 4.0);
 /// 16 brings it back to 0.037 s.
 pub const D_HAT_FAST_RATE_FACTOR: f64 = 16.0;
 
-/// The limiting rate's filter gain times the sample interval, at most: the filter averages at
-/// least 4 samples of sensor noise. As fast as 16x at 10 ms the noisy yaw's RMS rose from
+/// The limiting rate's filter gain times the sample interval, at most (unless the slow
+/// filter's own gain is higher): the filter averages at least 4 samples of sensor noise. As fast as 16x at 10 ms the noisy yaw's RMS rose from
 /// 3.0e-3 to 3.5e-3 (seed 1); within 0.4 3.2e-3 (3.5e-3 over three seeds); within 0.25 3.0e-3,
 /// with the ideal point's yaw recovery at 0.079 s.
 pub const D_HAT_FAST_RATE_SPAN: f64 = 0.25;
@@ -622,6 +622,11 @@ impl NdoSmc {
             let latest = self.observer.latest;
             let values = self.latency_values(&latest, self.time, &measured);
             self.latency.update(values, self.time - latest.time);
+        } else if let Some(anchor) = self.observer.anchor.filter(|a| self.time > a.time) {
+            // A corrected sample: the next change is measured from it, not from the one it
+            // replaces (the evidence already taken in stays).
+            let values = self.latency_values(&anchor, self.time, &measured);
+            self.latency.replace_latest(values);
         }
         self.observer.consume(self.time, &measured);
         if let (Some(from), Some(gains)) = (&from, &gains) {
@@ -673,7 +678,9 @@ impl NdoSmc {
         gain: &[f64; 4],
     ) -> [f64; 4] {
         let interval = time - from.time;
-        let delay = self.delay_in_use();
+        // The identified latency in this interval's length (the one the identifier's
+        // candidates are shifted by), not the previous one's: they differ when the step does.
+        let delay = self.delay_over(interval);
         let (Some(u), true) = (
             self.applied.mean_over(from.time - delay, time - delay),
             self.config.matched_gain > 0.0 && interval > 0.0,
@@ -773,18 +780,39 @@ impl NdoSmc {
         }
     }
 
+    /// [`Self::delay_in_use`] with the identified samples counted in intervals of `interval`.
+    fn delay_over(&self, interval: f64) -> f64 {
+        match self.latency.latency_samples() {
+            Some(samples) if self.identifying() => {
+                self.config.measurement_delay + samples as f64 * interval.max(0.0)
+            }
+            _ => self.config.measurement_delay,
+        }
+    }
+
     fn identifying(&self) -> bool {
         self.config.plant_identification && self.config.mode == Mode::Ndosmc
     }
 
     /// How far ahead (s) the estimates are led with `estimate_lead`: the latest sample's age
-    /// (with the latency in use) plus the step the output is held over; 0 without.
+    /// (with the latency in use, at most that latency plus a sample interval) plus the step
+    /// the output is held over; 0 without.
     fn estimate_lead_time(&self) -> f64 {
         if !(self.config.estimate_lead && self.config.mode == Mode::Ndosmc) {
             return 0.0;
         }
-        let taken = self.observer.latest.time - self.delay_in_use();
-        (self.time - taken).max(0.0) + self.last_step
+        let latest = &self.observer.latest;
+        let delay = self.delay_in_use();
+        // At most one sample interval old beyond the latency: a sample that no new one
+        // followed (a dropout, a master feeding the same values) must not be led ever further
+        // with a frozen rate.
+        let interval = self
+            .observer
+            .anchor
+            .map_or(0.0, |a| latest.time - a.time)
+            .max(self.last_step);
+        let age = (self.time - (latest.time - delay)).clamp(0.0, delay + interval);
+        age + self.last_step
     }
 
     /// The gains of the faster `d_hat'` filter over the interval from `from_time` to now:
@@ -826,9 +854,9 @@ impl NdoSmc {
         let mut matched = self.matched_at(thrust);
         let lead = self.estimate_lead_time();
         if lead > 0.0 {
-            let gain = self.filter_gains(&self.observer.latest.noise)[ALTITUDE];
-            if gain > 0.0 {
-                matched[ALTITUDE] += (1.0 / gain + lead) * self.matched_rate[ALTITUDE];
+            let lag = 1.0 / self.filter_gains(&self.observer.latest.noise)[ALTITUDE];
+            if lag.is_finite() && lag > 0.0 {
+                matched[ALTITUDE] += (lag + lead) * self.matched_rate[ALTITUDE];
             }
         }
         matched

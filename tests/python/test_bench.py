@@ -302,19 +302,24 @@ def test_ecos_native_master(plant_fmu: Path, controller_fmu: Path) -> None:
     assert math.isfinite(run.setup_s)
 
 
+@pytest.mark.parametrize("timing", ["predicted", "feedthrough"])
 def test_numpy_port_identifies_the_plant_as_the_fmu_does(
-    master: ClosedLoopMaster, port_metadata: dict[str, Any]
+    master: ClosedLoopMaster, port_metadata: dict[str, Any], timing: str
 ) -> None:
     # The identifier names a latency after a second of evidence, past the drift cases'
     # horizon: here twice the nominal inertia at 5 ms, long enough for the input gains of
-    # roll, pitch and yaw to be identified (about 1/2) and used in the law.
+    # roll, pitch and yaw to be identified (about 1/2) and used in the law. With feedthrough
+    # the output takes the sample in on a read, in a view that must leave the identifier as
+    # it was.
     starts = port_metadata["plant"]
     plant = BASE_PLANT | {n: 2.0 * float(starts[n]) for n in ("Ixx", "Iyy", "Izz")}
     step, stop = 5e-3, 1.6
     times, steps = _time_grid(0.0, stop, step, accumulate=False)
     runs = {}
     for identify in (True, False):
-        controller = {"plant_identification": identify}
+        controller = _enum_values(
+            port_metadata, {"plant_identification": identify, "output_timing": timing}
+        )
         runs[identify] = master.run(
             step=step,
             stop=stop,

@@ -811,6 +811,7 @@ class NdoSmcModel:
         view.time = t
         if take_in:
             view.on_surface = list(self.on_surface)
+            view.latency = copy.deepcopy(self.latency)  # updated in place by _consume
             view._consume()
         return view._compute()
 
@@ -892,6 +893,9 @@ class NdoSmcModel:
         if self.time > self.latest.time:
             values = self._latency_values(self.latest, self.time, measured)
             self.latency.update(values, self.time - self.latest.time)
+        elif self.anchor is not None and self.time > self.anchor.time:
+            # a corrected sample: the next change is measured from it
+            self.latency.replace_latest(self._latency_values(self.anchor, self.time, measured))
         if self.time > self.latest.time:
             self.anchor = self.latest
             self.latest = self._update(self.latest, self.time, measured)
@@ -951,7 +955,7 @@ class NdoSmcModel:
         interval = time - start.time
         if not (self.cfg.matched_gain > 0.0 and interval > 0.0):
             return self.matched_before
-        delay = self._delay_in_use()
+        delay = self._delay_over(interval)
         u = self._mean_over(start.time - delay, time - delay)
         if u is None:
             return self.matched_before
@@ -1043,11 +1047,21 @@ class NdoSmcModel:
     def _delay_in_use(self) -> float:
         return self.latency_estimate() if self._identifying() else self.cfg.measurement_delay
 
+    def _delay_over(self, interval: float) -> float:
+        """``NdoSmc::delay_over``: the identified samples in intervals of ``interval``."""
+        samples = self.latency.latency_samples()
+        if samples is not None and self._identifying():
+            return self.cfg.measurement_delay + samples * max(interval, 0.0)
+        return self.cfg.measurement_delay
+
     def _estimate_lead_time(self) -> float:
         if not (self.cfg.estimate_lead and self.cfg.mode == "ndosmc"):
             return 0.0
-        taken = self.latest.time - self._delay_in_use()
-        return max(self.time - taken, 0.0) + self.last_step
+        delay = self._delay_in_use()
+        interval = 0.0 if self.anchor is None else self.latest.time - self.anchor.time
+        interval = max(interval, self.last_step)
+        age = min(max(self.time - (self.latest.time - delay), 0.0), delay + interval)
+        return age + self.last_step
 
     def _d_hat_lead_rate(self) -> np.ndarray:
         """``NdoSmc::d_hat_lead_rate``: the slope limiter of the filtered and the faster
@@ -1068,9 +1082,10 @@ class NdoSmcModel:
         lead = self._estimate_lead_time()
         if lead > 0.0:
             gain = self._observer_filter_gains(self.latest.noise)[3]
-            if gain > 0.0:
+            lag = 1.0 / gain if gain != 0.0 else math.inf
+            if math.isfinite(lag) and lag > 0.0:
                 matched = matched.copy()
-                matched[3] += (1.0 / gain + lead) * self.matched_rate[3]
+                matched[3] += (lag + lead) * self.matched_rate[3]
         return matched
 
     def _bandwidth_at(self, step: float) -> float:
@@ -1415,6 +1430,16 @@ class LatencyIdentifier:
             gap = min(scores[best] - scores[k] for k in range(LATENCY_CANDIDATES) if k != best)
             if depth >= LATENCY_DEPTH and gap >= LATENCY_GAP * depth:
                 self.named = float(best + 1)
+
+    def replace_latest(self, values: tuple[list[float], list[list[float]]] | None) -> None:
+        usable = values is not None and all(
+            math.isfinite(x) for x in (*values[0], *(v for row in values[1] for v in row))
+        )
+        if values is not None and usable and self.started:
+            self.measured = list(values[0])
+            self.commanded = [list(row) for row in values[1]]
+        else:
+            self.started = False
 
     def scores(self) -> list[float]:
         scores = [0.0] * LATENCY_CANDIDATES
