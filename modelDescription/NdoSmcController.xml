@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{e1aa00dd-aa0b-9030-1608-015f143a203b}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{c95074ee-97a4-7b54-138f-a67ee94e4a1f}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NdoSmcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -331,16 +331,16 @@
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="latency_estimate" valueReference="67" description="The measurement&apos;s latency as the response to the applied commands tells it: measurement_delay plus the number of sample intervals (0-3) by which the delayed commands&apos; changes best correlate with the measured accelerations&apos; changes; measurement_delay until the evidence is clear (predicted over with plant_identification)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+      <Real unit="s" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="input_gain_estimate1" valueReference="68" description="Input gain of the plant relative to the nominal airframe&apos;s (the nominal inertia over the plant&apos;s), as the response to the applied commands at latency_estimate tells it, within 0.25-4; 1 until the latency is identified (used in the law with plant_identification) (x)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real unit="1" min="0.25" max="4.0"/>
     </ScalarVariable>
     <ScalarVariable name="input_gain_estimate2" valueReference="69" description="Input gain of the plant relative to the nominal airframe&apos;s (the nominal inertia over the plant&apos;s), as the response to the applied commands at latency_estimate tells it, within 0.25-4; 1 until the latency is identified (used in the law with plant_identification) (y)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real unit="1" min="0.25" max="4.0"/>
     </ScalarVariable>
     <ScalarVariable name="input_gain_estimate3" valueReference="70" description="Input gain of the plant relative to the nominal airframe&apos;s (the nominal inertia over the plant&apos;s), as the response to the applied commands at latency_estimate tells it, within 0.25-4; 1 until the latency is identified (used in the law with plant_identification) (z)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real unit="1" min="0.25" max="4.0"/>
     </ScalarVariable>
     <ScalarVariable name="moment1" valueReference="71" description="Body moments applied: l*U1..l*U3 with moment_model = small_angle, the rigid body&apos;s exact moments with rigid_body (x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>

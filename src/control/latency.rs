@@ -35,6 +35,15 @@ pub const LATENCY_DEPTH: f64 = 0.05;
 /// How far behind the named candidate the next best must be, relative to the spread.
 pub const LATENCY_GAP: f64 = 0.25;
 
+/// One interval's values: the measured acceleration `a` per channel and the commanded one
+/// `v_k` per candidate and channel.
+pub type IntervalValues = ([f64; 4], [[f64; 4]; LATENCY_CANDIDATES]);
+
+/// `values` if every one is finite.
+fn finite(values: Option<IntervalValues>) -> Option<IntervalValues> {
+    values.filter(|(a, v)| a.iter().chain(v.iter().flatten()).all(|x| x.is_finite()))
+}
+
 /// The running evidence per candidate latency (module documentation).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct LatencyIdentifier {
@@ -62,13 +71,8 @@ impl LatencyIdentifier {
     /// where some candidate could not be computed (the command history does not reach back).
     /// Such an interval, or one with a non-finite value, restarts the differencing and is
     /// skipped.
-    pub fn update(
-        &mut self,
-        values: Option<([f64; 4], [[f64; 4]; LATENCY_CANDIDATES])>,
-        interval: f64,
-    ) {
-        let usable =
-            values.filter(|(a, v)| a.iter().chain(v.iter().flatten()).all(|x| x.is_finite()));
+    pub fn update(&mut self, values: Option<IntervalValues>, interval: f64) {
+        let usable = finite(values);
         let (Some((measured, commanded)), true) = (usable, interval.is_finite() && interval > 0.0)
         else {
             self.started = false;
@@ -87,12 +91,12 @@ impl LatencyIdentifier {
                 }
             }
             // An overflow (an implausible sample) leaves the evidence as it was.
-            let finite = next
+            let mut evidence = next
                 .0
                 .iter()
                 .chain(next.1.iter().flatten())
                 .chain(next.2.iter().flatten());
-            if finite.into_iter().all(|v| v.is_finite()) {
+            if evidence.all(|v| v.is_finite()) {
                 (self.measured_power, self.cross, self.commanded_power) = next;
                 self.seen = (self.seen + interval).min(1e9);
             }
@@ -119,8 +123,8 @@ impl LatencyIdentifier {
 
     /// Replaces the latest interval's values by those of a corrected sample over the same
     /// interval, without adding to the evidence (unusable values restart the differencing).
-    pub fn replace_latest(&mut self, values: Option<([f64; 4], [[f64; 4]; LATENCY_CANDIDATES])>) {
-        match values.filter(|(a, v)| a.iter().chain(v.iter().flatten()).all(|x| x.is_finite())) {
+    pub fn replace_latest(&mut self, values: Option<IntervalValues>) {
+        match finite(values) {
             Some((measured, commanded)) if self.started => {
                 self.measured = measured;
                 self.commanded = commanded;

@@ -29,7 +29,7 @@
 
 use super::ControlError;
 use super::cascade::{CascadeConfig, CascadePid};
-use super::latency::{LATENCY_CANDIDATES, LatencyIdentifier};
+use super::latency::{IntervalValues, LATENCY_CANDIDATES, LatencyIdentifier};
 use super::modes::{Mode, OutputTiming, SwitchingLaw};
 use super::nominal::NominalModel;
 use super::observer::{
@@ -94,9 +94,10 @@ pub const INPUT_GAIN_RATIO_RANGE: (f64, f64) = (0.25, 4.0);
 pub const D_HAT_FAST_RATE_FACTOR: f64 = 16.0;
 
 /// The limiting rate's filter gain times the sample interval, at most (unless the slow
-/// filter's own gain is higher): the filter averages at least 4 samples of sensor noise. As fast as 16x at 10 ms the noisy yaw's RMS rose from
-/// 3.0e-3 to 3.5e-3 (seed 1); within 0.4 3.2e-3 (3.5e-3 over three seeds); within 0.25 3.0e-3,
-/// with the ideal point's yaw recovery at 0.079 s.
+/// filter's own gain is higher): the filter averages at least 4 samples of sensor noise. As
+/// fast as 16x at 10 ms the noisy yaw's RMS rose from 3.0e-3 to 3.5e-3 (seed 1); within 0.4
+/// 3.2e-3 (3.5e-3 over three seeds); within 0.25 3.0e-3, with the ideal point's yaw recovery
+/// at 0.079 s.
 pub const D_HAT_FAST_RATE_SPAN: f64 = 0.25;
 
 /// Relative tolerance when a requested time is matched with the controller's time.
@@ -711,7 +712,7 @@ impl NdoSmc {
         from: &ObserverPoint,
         time: f64,
         sample: &State,
-    ) -> Option<([f64; 4], [[f64; 4]; LATENCY_CANDIDATES])> {
+    ) -> Option<IntervalValues> {
         let interval = time - from.time;
         if interval.is_nan() || interval <= 0.0 {
             return None;
@@ -737,12 +738,19 @@ impl NdoSmc {
     /// configured `measurement_delay` plus the identified number of sample intervals
     /// ([`super::latency`]); the configured delay until the evidence is clear.
     pub fn latency_estimate(&self) -> f64 {
-        let interval = self
-            .observer
-            .anchor
-            .map_or(0.0, |a| self.observer.latest.time - a.time);
+        self.latency_over(self.sample_interval())
+    }
+
+    /// The configured delay plus the identified samples (0 until named) of `interval` each.
+    fn latency_over(&self, interval: f64) -> f64 {
         let samples = self.latency.latency_samples().unwrap_or(0);
         self.config.measurement_delay + samples as f64 * interval.max(0.0)
+    }
+
+    /// The latest sample interval (the observer's anchor to its latest sample; 0 before).
+    fn sample_interval(&self) -> f64 {
+        let latest = self.observer.latest.time;
+        self.observer.anchor.map_or(0.0, |a| latest - a.time)
     }
 
     /// The input gains of roll, pitch and yaw relative to the nominal airframe's as the
@@ -773,20 +781,15 @@ impl NdoSmc {
     /// ([`Self::latency_estimate`]) with `plant_identification` in [`Mode::Ndosmc`], else
     /// the configured `measurement_delay`.
     fn delay_in_use(&self) -> f64 {
-        if self.identifying() {
-            self.latency_estimate()
-        } else {
-            self.config.measurement_delay
-        }
+        self.delay_over(self.sample_interval())
     }
 
     /// [`Self::delay_in_use`] with the identified samples counted in intervals of `interval`.
     fn delay_over(&self, interval: f64) -> f64 {
-        match self.latency.latency_samples() {
-            Some(samples) if self.identifying() => {
-                self.config.measurement_delay + samples as f64 * interval.max(0.0)
-            }
-            _ => self.config.measurement_delay,
+        if self.identifying() {
+            self.latency_over(interval)
+        } else {
+            self.config.measurement_delay
         }
     }
 
@@ -801,17 +804,12 @@ impl NdoSmc {
         if !(self.config.estimate_lead && self.config.mode == Mode::Ndosmc) {
             return 0.0;
         }
-        let latest = &self.observer.latest;
         let delay = self.delay_in_use();
         // At most one sample interval old beyond the latency: a sample that no new one
         // followed (a dropout, a master feeding the same values) must not be led ever further
         // with a frozen rate.
-        let interval = self
-            .observer
-            .anchor
-            .map_or(0.0, |a| latest.time - a.time)
-            .max(self.last_step);
-        let age = (self.time - (latest.time - delay)).clamp(0.0, delay + interval);
+        let interval = self.sample_interval().max(self.last_step);
+        let age = (self.time - (self.observer.latest.time - delay)).clamp(0.0, delay + interval);
         age + self.last_step
     }
 
@@ -846,18 +844,26 @@ impl NdoSmc {
         })
     }
 
-    /// The matched estimate the law cancels at the collective thrust `thrust`
-    /// ([`Self::matched_at`]), the altitude's led by its filtered rate over the filter's
-    /// lag `1/g` plus [`Self::estimate_lead_time`] (the mass's 1 rad/s wave is what it lags
-    /// behind; led in roll, pitch and yaw too, it destabilised the loop: docs/CONTROLLER.md).
-    fn matched_in_law(&self, thrust: f64) -> [f64; 4] {
-        let mut matched = self.matched_at(thrust);
+    /// The lead the law adds to the altitude's matched estimate: its filtered rate over the
+    /// filter's lag `1/g` plus [`Self::estimate_lead_time`] (the mass's 1 rad/s wave is what
+    /// it lags behind; led in roll, pitch and yaw too, it destabilised the loop:
+    /// docs/CONTROLLER.md); `None` without a lead. The same for every thrust: computed once
+    /// per output, not per predicted interval.
+    fn altitude_matched_lead(&self) -> Option<f64> {
         let lead = self.estimate_lead_time();
-        if lead > 0.0 {
-            let lag = 1.0 / self.filter_gains(&self.observer.latest.noise)[ALTITUDE];
-            if lag.is_finite() && lag > 0.0 {
-                matched[ALTITUDE] += (lag + lead) * self.matched_rate[ALTITUDE];
-            }
+        if lead <= 0.0 {
+            return None;
+        }
+        let lag = 1.0 / self.filter_gains(&self.observer.latest.noise)[ALTITUDE];
+        (lag.is_finite() && lag > 0.0).then(|| (lag + lead) * self.matched_rate[ALTITUDE])
+    }
+
+    /// The matched estimate the law cancels at the collective thrust `thrust`
+    /// ([`Self::matched_at`]) with the altitude's `lead` ([`Self::altitude_matched_lead`]).
+    fn matched_in_law(&self, thrust: f64, lead: Option<f64>) -> [f64; 4] {
+        let mut matched = self.matched_at(thrust);
+        if let Some(lead) = lead {
+            matched[ALTITUDE] += lead;
         }
         matched
     }
@@ -1257,7 +1263,7 @@ impl NdoSmc {
             return (latest.sample, age);
         }
         let airframe = &self.config.airframe;
-        let ratio = self.input_gain_ratios();
+        let (ratio, altitude_lead) = (self.input_gain_ratios(), self.altitude_matched_lead());
         let mut x = *as_array(&latest.sample);
         let mut from = taken;
         for interval in &intervals[first..] {
@@ -1270,7 +1276,7 @@ impl NdoSmc {
             // which is what each channel is over one interval.
             let state = from_array(x);
             let (drift, gain) = (airframe.drift(&state), airframe.input_gain(&state));
-            let matched = self.matched_in_law(interval.u[3]);
+            let matched = self.matched_in_law(interval.u[3], altitude_lead);
             for i in 0..N_CHANNELS {
                 let (p, r) = (position_index(i), rate_index(i));
                 let accel = drift[i] + gain[i] * ratio[i] * interval.u[i] + matched[i];
@@ -1410,7 +1416,8 @@ impl NdoSmc {
         };
         let mut delta = [0.0; 4];
         let mut equivalent = [0.0; 4];
-        let (matched, d_rate) = (self.matched_in_law(thrust), self.d_hat_rate());
+        let lead = self.altitude_matched_lead();
+        let (matched, d_rate) = (self.matched_in_law(thrust, lead), self.d_hat_rate());
         for i in 0..N_CHANNELS {
             let (p, r) = (position_index(i), rate_index(i));
             // The surface slope within the bandwidth (a third of the crossover).

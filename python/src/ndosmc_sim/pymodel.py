@@ -1024,9 +1024,14 @@ class NdoSmcModel:
 
     def latency_estimate(self) -> float:
         """``NdoSmc::latency_estimate``: the configured delay plus the identified samples."""
-        interval = 0.0 if self.anchor is None else self.latest.time - self.anchor.time
+        return self._latency_over(self._sample_interval())
+
+    def _latency_over(self, interval: float) -> float:
         samples = self.latency.latency_samples()
         return self.cfg.measurement_delay + (samples or 0) * max(interval, 0.0)
+
+    def _sample_interval(self) -> float:
+        return 0.0 if self.anchor is None else self.latest.time - self.anchor.time
 
     def input_gain_estimate(self) -> np.ndarray:
         """``NdoSmc::input_gain_estimate``: roll, pitch and yaw's identified input-gain ratios
@@ -1045,21 +1050,19 @@ class NdoSmcModel:
         return self.input_gain_estimate() if self._identifying() else _ONES4
 
     def _delay_in_use(self) -> float:
-        return self.latency_estimate() if self._identifying() else self.cfg.measurement_delay
+        return self._delay_over(self._sample_interval())
 
     def _delay_over(self, interval: float) -> float:
         """``NdoSmc::delay_over``: the identified samples in intervals of ``interval``."""
-        samples = self.latency.latency_samples()
-        if samples is not None and self._identifying():
-            return self.cfg.measurement_delay + samples * max(interval, 0.0)
+        if self._identifying():
+            return self._latency_over(interval)
         return self.cfg.measurement_delay
 
     def _estimate_lead_time(self) -> float:
         if not (self.cfg.estimate_lead and self.cfg.mode == "ndosmc"):
             return 0.0
         delay = self._delay_in_use()
-        interval = 0.0 if self.anchor is None else self.latest.time - self.anchor.time
-        interval = max(interval, self.last_step)
+        interval = max(self._sample_interval(), self.last_step)
         age = min(max(self.time - (self.latest.time - delay), 0.0), delay + interval)
         return age + self.last_step
 
@@ -1075,17 +1078,25 @@ class NdoSmcModel:
                 out[i] = math.copysign(min(abs(a), abs(b)), a)
         return out
 
-    def _matched_in_law(self, thrust: float) -> np.ndarray:
-        """``NdoSmc::matched_in_law``: the altitude's matched estimate led by its rate over
-        the filter's lag plus the estimates' lead time."""
-        matched = self._matched_at(thrust)
+    def _altitude_matched_lead(self) -> float | None:
+        """``NdoSmc::altitude_matched_lead``: the altitude's matched estimate's rate over the
+        filter's lag plus the estimates' lead time (``None`` without a lead)."""
         lead = self._estimate_lead_time()
-        if lead > 0.0:
-            gain = self._observer_filter_gains(self.latest.noise)[3]
-            lag = 1.0 / gain if gain != 0.0 else math.inf
-            if math.isfinite(lag) and lag > 0.0:
-                matched = matched.copy()
-                matched[3] += (lag + lead) * self.matched_rate[3]
+        if lead <= 0.0:
+            return None
+        gain = self._observer_filter_gains(self.latest.noise)[3]
+        lag = 1.0 / gain if gain != 0.0 else math.inf
+        if math.isfinite(lag) and lag > 0.0:
+            return (lag + lead) * float(self.matched_rate[3])
+        return None
+
+    def _matched_in_law(self, thrust: float, lead: float | None) -> np.ndarray:
+        """``NdoSmc::matched_in_law``: the matched estimate at ``thrust`` with the altitude's
+        lead."""
+        matched = self._matched_at(thrust)
+        if lead is not None:
+            matched = matched.copy()
+            matched[3] += lead
         return matched
 
     def _bandwidth_at(self, step: float) -> float:
@@ -1223,7 +1234,7 @@ class NdoSmcModel:
         if not covered:
             return latest.sample, age
         x = latest.sample.copy()
-        ratio = self._input_gain_ratios()
+        ratio, altitude_lead = self._input_gain_ratios(), self._altitude_matched_lead()
         start = taken
         for begin, end, u in applied[first:]:
             horizon = end - max(start, begin)
@@ -1231,7 +1242,7 @@ class NdoSmcModel:
             if horizon <= 0.0:
                 continue
             drift, gain = _drift_gain(self.cfg.coef, x.tolist())
-            accel = drift + gain * ratio * u + self._matched_in_law(float(u[3]))
+            accel = drift + gain * ratio * u + self._matched_in_law(float(u[3]), altitude_lead)
             x[0::2] += horizon * (x[1::2] + d_hat) + 0.5 * horizon * horizon * accel
             x[1::2] += horizon * accel
         if not np.all(np.isfinite(x)):
@@ -1320,7 +1331,7 @@ class NdoSmcModel:
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The actual-system law with the matched estimate at ``thrust``: ``(u, delta, K)``."""
         cfg = self.cfg
-        matched = self._matched_in_law(float(thrust))
+        matched = self._matched_in_law(float(thrust), self._altitude_matched_lead())
         d_rate = self.d_hat_rate if cfg.mode == "ndosmc" else _ZEROS4
         # the loop's bandwidth per channel within the noise limit; the surface slope within a
         # third of it

@@ -620,6 +620,14 @@ mod tests {
     use crate::fmi::model::write;
 
     #[test]
+    fn the_declared_input_gain_range_is_the_controllers() {
+        assert_eq!(
+            variables::INPUT_GAIN_ESTIMATE_RANGE,
+            crate::control::ndosmc::INPUT_GAIN_RATIO_RANGE
+        );
+    }
+
+    #[test]
     fn declaration_start_values_are_the_default_tuning() {
         assert_eq!(
             with_start_values::<ControllerFmu>().config,

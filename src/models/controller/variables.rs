@@ -14,6 +14,9 @@ const POSITIVE: f64 = 1e-12;
 /// sign and no gain schedule exists (`GainSchedule::new` refuses it).
 const RHO_MAX: f64 = 0.49;
 const INF: f64 = f64::INFINITY;
+/// The range of `input_gain_estimate`: `control::ndosmc::INPUT_GAIN_RATIO_RANGE` (which
+/// `build.rs` cannot reach; a test checks that the two agree).
+pub(crate) const INPUT_GAIN_ESTIMATE_RANGE: (f64, f64) = (0.25, 4.0);
 /// Physical bounds of the measurements: roll and pitch within a half turn (the paper's
 /// Euler-angle model is singular beyond), an unwrapped yaw of some hundred turns, rates and
 /// positions far beyond any flight but not absurd.
@@ -185,12 +188,14 @@ crate::fmu_variables! {
         /// commands' changes best correlate with the measured accelerations' changes;
         /// measurement_delay until the evidence is clear (predicted over with
         /// plant_identification)
-        latency_estimate: output Real unit("s") deps(all_inputs) => { fn latency_estimate };
+        latency_estimate: output Real unit("s") range(0.0, INF) deps(all_inputs)
+            => { fn latency_estimate };
         /// Input gain of the plant relative to the nominal airframe's (the nominal inertia
         /// over the plant's), as the response to the applied commands at latency_estimate
         /// tells it, within 0.25-4; 1 until the latency is identified (used in the law with
         /// plant_identification)
-        input_gain_estimate[3]: output Real unit("1") each(AXES) deps(all_inputs)
+        input_gain_estimate[3]: output Real unit("1")
+            range(INPUT_GAIN_ESTIMATE_RANGE.0, INPUT_GAIN_ESTIMATE_RANGE.1) each(AXES) deps(all_inputs)
             => { fn input_gain_estimate };
         /// Body moments applied: l*U1..l*U3 with moment_model = small_angle, the rigid body's
         /// exact moments with rigid_body
