@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{c95074ee-97a4-7b54-138f-a67ee94e4a1f}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{22b9ca56-503d-f4a2-7c6c-bb125f0c7d0a}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NdoSmcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -411,7 +411,7 @@
     <ScalarVariable name="predict_stale_samples" valueReference="93" description="When the measurement is older than the controller time (Jacobi masters), predict it forward by its age" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="plant_identification" valueReference="94" description="Use what the response to the applied commands shows of the plant (latency_estimate, input_gain_estimate): the latency in the prediction and the matched observer, the roll, pitch and yaw input gains in the law too (NDOSMC; docs/CONTROLLER.md, &quot;Plant identification and estimate lead&quot;)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="plant_identification" valueReference="94" description="Use what the response to the applied commands shows of the plant (latency_estimate, input_gain_estimate): the latency in the prediction and the matched observer, the roll, pitch and yaw input gains in the law too, and once the latency is named a faster roll, pitch and yaw loop where the sensor noise allows (NDOSMC; docs/CONTROLLER.md, &quot;Plant identification and estimate lead&quot;)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="estimate_lead" valueReference="95" description="Lead d_hat and the altitude&apos;s matched estimate by their filtered rates over how old they are (NDOSMC)" causality="parameter" variability="fixed" initial="exact">

@@ -39,8 +39,8 @@ use super::reference::{Reference, ReferenceSample};
 use super::serial::{Reader, Writer};
 use super::shaper::{Shaper, ShaperLimits};
 use super::smc::{
-    GainSchedule, TrackingGains, UncertaintyBounds, checked_input_gain, loop_bandwidth,
-    reaching_term,
+    GainSchedule, TrackingGains, UNKNOWN_GAIN_MARGIN, UncertaintyBounds, checked_input_gain,
+    loop_bandwidth, reaching_term,
 };
 use crate::fmi::spec::FmiEnumeration;
 use crate::physics::quadrotor::{as_array, from_array};
@@ -99,6 +99,17 @@ pub const D_HAT_FAST_RATE_FACTOR: f64 = 16.0;
 /// 3.2e-3 (3.5e-3 over three seeds); within 0.25 3.0e-3, with the ideal point's yaw recovery
 /// at 0.079 s.
 pub const D_HAT_FAST_RATE_SPAN: f64 = 0.25;
+
+/// The loop-gain margin of the bandwidth rule ([`loop_bandwidth`]) for roll, pitch and yaw
+/// once the plant identification has named the latency and the law divides by the
+/// identified input gains: what is left is the gains' error (within -3.5..+2.6 % without
+/// sensor noise over the envelope) and the motors' saturation.
+pub const IDENTIFIED_GAIN_MARGIN: f64 = 1.25;
+
+/// The samples of latency the bandwidth rule allows for beyond the named one, once named
+/// (at most the configured `latency_margin`): the prediction covers the named latency, and
+/// half a sample is left for a latency that is not a whole number of samples.
+pub const IDENTIFIED_LATENCY_MARGIN: f64 = 0.5;
 
 /// Relative tolerance when a requested time is matched with the controller's time.
 pub const TIME_TOLERANCE: f64 = 1e-9;
@@ -189,7 +200,9 @@ pub struct ControllerConfig {
     /// plant ([`super::latency`]): the identified latency beyond `measurement_delay` in the
     /// prediction and the matched residual, and the identified input gains of roll, pitch
     /// and yaw (relative to the nominal airframe's: another inertia) in the law, the
-    /// prediction and the matched residual. Nothing is used before the evidence is clear.
+    /// prediction and the matched residual. Once the latency is named, roll, pitch and yaw
+    /// run at the identified plant's bandwidth where the sensor noise allows
+    /// ([`NdoSmc::channel_loops`]). Nothing is used before the evidence is clear.
     pub plant_identification: bool,
     /// In [`Mode::Ndosmc`], lead the estimates the law cancels by how old they are: `d_hat`
     /// by its filtered rate over the sample's age plus a step, the altitude's matched
@@ -439,6 +452,19 @@ impl AppliedHistory {
     }
 }
 
+/// The actual-system loop per channel ([`NdoSmc::channel_loops`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ChannelLoops {
+    /// The crossover (rad/s) the gains are limited to.
+    pub bandwidth: [f64; 4],
+    /// The largest surface slope `c` (1/s): a third of the crossover with the default
+    /// rule, half of it for an identified plant (the error after a jump of the disturbance
+    /// decays at `c`; the PD leads less, which the identified rule's margin pays for).
+    pub surface_slope: [f64; 4],
+    /// The largest reaching gain (1/s): the rest of the crossover.
+    pub reaching_gain: [f64; 4],
+}
+
 /// The NDOSMC controller as a co-simulation slave (see the module documentation).
 ///
 /// It is `Clone` (an FMU saves and restores its state by cloning) and serializes to a flat
@@ -457,6 +483,10 @@ pub struct NdoSmc {
     last_step: f64,
     /// [`loop_bandwidth`] at `last_step` (infinite before the first step).
     bandwidth: f64,
+    /// [`loop_bandwidth`] at `last_step` for an identified plant
+    /// ([`IDENTIFIED_GAIN_MARGIN`], [`IDENTIFIED_LATENCY_MARGIN`]; infinite before the first
+    /// step).
+    identified_bandwidth: f64,
     applied: AppliedHistory,
     /// The matched-disturbance estimate after the latest sample, and after the one before
     /// (the observer's anchor), per channel (rad/s2; m/s2); for roll, pitch and yaw per unit
@@ -507,6 +537,7 @@ impl NdoSmc {
             held_u: [0.0; 4],
             last_step: 0.0,
             bandwidth: f64::INFINITY,
+            identified_bandwidth: f64::INFINITY,
             applied: AppliedHistory::default(),
             matched: [0.0; 4],
             matched_before: [0.0; 4],
@@ -549,6 +580,7 @@ impl NdoSmc {
         self.held_u = [0.0, 0.0, 0.0, self.config.airframe.hover_thrust()];
         self.last_step = 0.0;
         self.bandwidth = f64::INFINITY;
+        self.identified_bandwidth = f64::INFINITY;
         self.applied = AppliedHistory::default();
         self.matched = [0.0; 4];
         self.matched_before = [0.0; 4];
@@ -1004,7 +1036,7 @@ impl NdoSmc {
         }
         self.held_u = applied;
         if h.to_bits() != self.last_step.to_bits() {
-            self.bandwidth = self.bandwidth_at(h);
+            (self.bandwidth, self.identified_bandwidth) = self.bandwidths_at(h);
         }
         self.last_step = h;
         self.applied.push(AppliedInterval {
@@ -1053,33 +1085,91 @@ impl NdoSmc {
         self.bandwidth
     }
 
-    /// The loop's bandwidth per channel with the position noise `noise`: within the
-    /// bandwidth the actuators leave ([`Self::bandwidth`]; for the altitude, with a motor lead
-    /// and sensor noise, that of the lag lengthened by [`Self::collective_lag_factor`]) and
-    /// three times `noise_rate_limit/sigma`,
-    /// so that the surface's position term (slope at most a third of it) carries no more
-    /// noise than the limit.
+    /// The loop's bandwidth per channel with the position noise `noise`
+    /// ([`Self::channel_loops`]).
     pub fn channel_bandwidths(&self, noise: &[NoiseTrack; 4]) -> [f64; 4] {
+        self.channel_loops(noise).bandwidth
+    }
+
+    /// The loop per channel with the position noise `noise`. The bandwidth is within what
+    /// the actuators leave ([`Self::bandwidth`]; for the altitude, with a motor lead and
+    /// sensor noise, that of the lag lengthened by [`Self::collective_lag_factor`]) and three
+    /// times `noise_rate_limit/sigma`, so that the surface's position term (slope at most a
+    /// third of it) carries no more noise than the limit. For roll, pitch and yaw it moves
+    /// towards the identified plant's rule, and the surface slope from a third towards half
+    /// of it (the reaching gain from two thirds), by [`Self::identified_weights`].
+    pub fn channel_loops(&self, noise: &[NoiseTrack; 4]) -> ChannelLoops {
         let limit = self.config.noise_rate_limit;
         let factor = self.collective_lag_factor_with(noise);
         let lengthened = self.config.collective_lead && self.config.actuator_lag > 0.0;
         let altitude = if factor > 1.0 && lengthened && self.last_step > 0.0 {
             let lag = self.config.actuator_lag * factor;
-            loop_bandwidth(self.last_step, self.config.latency_margin, lag).min(self.bandwidth)
+            let margin = self.config.latency_margin;
+            loop_bandwidth(self.last_step, margin, lag, UNKNOWN_GAIN_MARGIN).min(self.bandwidth)
         } else {
             self.bandwidth
         };
-        std::array::from_fn(|i| {
+        let weights = self.identified_weights(noise);
+        let blend = |from: f64, to: f64, w: f64| {
+            if w > 0.0 {
+                from + (to - from) * w
+            } else {
+                from
+            }
+        };
+        let bandwidth = std::array::from_fn(|i| {
             let bandwidth = if i == ALTITUDE {
                 altitude
             } else {
-                self.bandwidth
+                blend(self.bandwidth, self.identified_bandwidth, weights[i])
             };
             let sigma = noise[i].sigma();
             if limit > 0.0 && sigma > 0.0 {
                 bandwidth.min(3.0 * limit / sigma)
             } else {
                 bandwidth
+            }
+        });
+        ChannelLoops {
+            bandwidth,
+            surface_slope: std::array::from_fn(|i| {
+                let w = bandwidth[i];
+                blend(w / 3.0, w / 2.0, weights[i])
+            }),
+            reaching_gain: std::array::from_fn(|i| {
+                let w = bandwidth[i];
+                blend(2.0 / 3.0 * w, w / 2.0, weights[i])
+            }),
+        }
+    }
+
+    /// How far (0 to 1) each channel's loop moves to the identified plant's: 0 until the
+    /// plant identification (in use) has named the latency, with a `latency_margin` beyond
+    /// the latencies it tries, for the altitude (its gain is the mass, which only the matched
+    /// estimate covers: a faster height loop destabilised the half-mass vehicle at 5 and
+    /// 10 ms) and where an identified gain sits at the edge of [`INPUT_GAIN_RATIO_RANGE`];
+    /// otherwise the noise-limited observer gain over the configured one. A faster loop
+    /// passes more sensor noise to the rotors (measured, with the envelope's noise and the
+    /// identified rule in full: 7.6 % of the steps saturated at 5 ms, twice the activity), so
+    /// where the noise limits the observer the loop stays with the default rule.
+    pub fn identified_weights(&self, noise: &[NoiseTrack; 4]) -> [f64; 4] {
+        let tried = (LATENCY_CANDIDATES - 1) as f64;
+        let named = self.identifying()
+            && self.latency.latency_samples().is_some()
+            && self.config.latency_margin <= tried;
+        if !named {
+            return [0.0; 4];
+        }
+        let ratios = self.input_gain_estimate();
+        let (low, high) = INPUT_GAIN_RATIO_RANGE;
+        let limit = self.config.noise_rate_limit;
+        std::array::from_fn(|i| {
+            let h = self.config.h[i];
+            let within = ratios[i] > low && ratios[i] < high;
+            if i == ALTITUDE || !within || !(h.is_finite() && h > 0.0) {
+                0.0
+            } else {
+                (noise_limited_gain(h, limit, noise[i].sigma()) / h).clamp(0.0, 1.0)
             }
         })
     }
@@ -1112,11 +1202,22 @@ impl NdoSmc {
         std::array::from_fn(|i| self.config.matched_gain.min(0.5 * bandwidth[i]))
     }
 
-    fn bandwidth_at(&self, step: f64) -> f64 {
+    /// The bandwidth rule's crossover at `step` for the plant as configured and for an
+    /// identified one (infinite for no step).
+    fn bandwidths_at(&self, step: f64) -> (f64, f64) {
         if step > 0.0 {
-            loop_bandwidth(step, self.config.latency_margin, self.config.actuator_lag)
+            let (margin, lag) = (self.config.latency_margin, self.config.actuator_lag);
+            (
+                loop_bandwidth(step, margin, lag, UNKNOWN_GAIN_MARGIN),
+                loop_bandwidth(
+                    step,
+                    margin.min(IDENTIFIED_LATENCY_MARGIN),
+                    lag,
+                    IDENTIFIED_GAIN_MARGIN,
+                ),
+            )
         } else {
-            f64::INFINITY
+            (f64::INFINITY, f64::INFINITY)
         }
     }
 
@@ -1334,12 +1435,16 @@ impl NdoSmc {
         let held = self.held_u[3];
         // The loop's bandwidth per channel, within the sensor noise's limit; unknown before
         // the first step, when plant and nominal model still coincide.
-        let bandwidth = if self.last_step > 0.0 {
-            self.channel_bandwidths(&self.observer.latest.noise)
+        let loops = if self.last_step > 0.0 {
+            self.channel_loops(&self.observer.latest.noise)
         } else {
-            [f64::INFINITY; 4]
+            ChannelLoops {
+                bandwidth: [f64::INFINITY; 4],
+                surface_slope: [f64::INFINITY; 4],
+                reaching_gain: [f64::INFINITY; 4],
+            }
         };
-        let mut law = self.actual_system_law(&x, target, &d_hat, held, &bandwidth)?;
+        let mut law = self.actual_system_law(&x, target, &d_hat, held, &loops)?;
         if config.mode == Mode::Ndosmc {
             // Within 2 % of the hover thrust of what was applied: the slow changes of the
             // thrust (a varying mass, a climb) are followed at once, a sudden one (the
@@ -1348,7 +1453,7 @@ impl NdoSmc {
             // latency 2, half-mass-and-inertia point was 0.78 rad; with the band 0.34).
             let band = MATCHED_THRUST_BAND * config.airframe.hover_thrust();
             let thrust = held + (law.u[3] - held).clamp(-band, band);
-            law = self.actual_system_law(&x, target, &d_hat, thrust, &bandwidth)?;
+            law = self.actual_system_law(&x, target, &d_hat, thrust, &loops)?;
         }
         let LawOutput { u, delta, gain } = law;
         if !u
@@ -1383,15 +1488,15 @@ impl NdoSmc {
     /// shows Remark 3's steady error `d/c`, not a reaching-law artefact.
     ///
     /// `thrust` (N) is the collective thrust the matched estimate is taken at
-    /// ([`Self::matched_at`]); `bandwidth` the loop's per channel
-    /// ([`Self::channel_bandwidths`]).
+    /// ([`Self::matched_at`]); `loops` the loop's bandwidth and surface fraction per channel
+    /// ([`Self::channel_loops`]).
     fn actual_system_law(
         &self,
         x: &State,
         target: Target<'_>,
         d_hat: &[f64; 4],
         thrust: f64,
-        bandwidth: &[f64; 4],
+        loops: &ChannelLoops,
     ) -> Result<LawOutput, ControlError> {
         let config = &self.config;
         let airframe = &config.airframe;
@@ -1420,8 +1525,8 @@ impl NdoSmc {
         let (matched, d_rate) = (self.matched_in_law(thrust, lead), self.d_hat_rate());
         for i in 0..N_CHANNELS {
             let (p, r) = (position_index(i), rate_index(i));
-            // The surface slope within the bandwidth (a third of the crossover).
-            let c = config.c[i].min(bandwidth[i] / 3.0);
+            // The surface slope within its share of the crossover.
+            let c = config.c[i].min(loops.surface_slope[i]);
             let rate_error = x[r] + d_hat[i] - rate[i];
             delta[i] = c * (x[p] - position[i]) + rate_error;
             // d_hat' feeds forward the acceleration a changing kinematic disturbance asks
@@ -1445,7 +1550,7 @@ impl NdoSmc {
                 } else {
                     f64::INFINITY
                 };
-                let cap = sampled.min(2.0 / 3.0 * bandwidth[i]);
+                let cap = sampled.min(loops.reaching_gain[i]);
                 if cap.is_finite() { cap } else { 0.0 }
             } else {
                 0.0
@@ -1603,7 +1708,8 @@ impl NdoSmc {
         controller.external_reference = Reference::External { time, sample };
         controller.held_u = r.array()?;
         controller.last_step = r.value()?;
-        controller.bandwidth = controller.bandwidth_at(controller.last_step);
+        (controller.bandwidth, controller.identified_bandwidth) =
+            controller.bandwidths_at(controller.last_step);
         let len = usize::try_from(r.index()?)
             .ok()
             .filter(|&n| n <= APPLIED_HISTORY)
@@ -1832,6 +1938,79 @@ mod tests {
         .unwrap();
         c.initialize(0.0, &State::zeros()).unwrap();
         c
+    }
+
+    /// Runs `steps` Gauss-Seidel steps against the default plant measured `latency` steps
+    /// late (`past` holds the states since).
+    fn run_late(c: &mut NdoSmc, x: &mut State, past: &mut Vec<State>, steps: usize, step: f64) {
+        let (plant, latency) = (Plant::default(), 2);
+        for _ in 0..steps {
+            let t = c.time();
+            past.push(*x);
+            let late = past[past.len().saturating_sub(latency + 1)];
+            c.set_measurement(&late);
+            let u = c.output(t).unwrap().u;
+            *x = plant.advance(x, t, step, &u, &[0.0; 4]);
+            c.advance(t, step, u).unwrap();
+        }
+    }
+
+    #[test]
+    fn the_identified_loop_waits_for_a_named_latency() {
+        // The paper's flight at 5 ms against eq. 6 (the nominal airframe) measured two
+        // samples late: before the identifier has a second of evidence the loop is the
+        // default rule's, once it has named the latency roll, pitch and yaw run at the
+        // identified rule's bandwidth with the surface slope at half of it; the altitude
+        // keeps the default.
+        let step = 5e-3;
+        let mut c = started();
+        let (mut x, mut past) = (State::zeros(), Vec::new());
+        run_late(&mut c, &mut x, &mut past, 100, step);
+        let noise = c.observer().latest.noise;
+        assert_eq!(c.identified_weights(&noise), [0.0; 4]);
+        let loops = c.channel_loops(&noise);
+        let default = loop_bandwidth(step, 2.0, 0.0, UNKNOWN_GAIN_MARGIN);
+        assert_eq!(loops.bandwidth, [default; 4]);
+        assert_eq!(loops.surface_slope, [default / 3.0; 4]);
+        assert_eq!(loops.reaching_gain, [2.0 / 3.0 * default; 4]);
+        run_late(&mut c, &mut x, &mut past, 300, step);
+        assert!((c.latency_estimate() - 2.0 * step).abs() < 1e-9);
+        let noise = c.observer().latest.noise;
+        assert_eq!(c.identified_weights(&noise), [1.0, 1.0, 1.0, 0.0]);
+        let loops = c.channel_loops(&noise);
+        let identified = loop_bandwidth(step, 0.5, 0.0, IDENTIFIED_GAIN_MARGIN);
+        assert!(identified > 2.0 * default, "{identified} vs {default}");
+        for i in 0..3 {
+            assert_eq!(loops.bandwidth[i], identified);
+            assert_eq!(loops.surface_slope[i], identified / 2.0);
+            assert_eq!(loops.reaching_gain[i], identified / 2.0);
+        }
+        assert_eq!(loops.bandwidth[ALTITUDE], default);
+        // Sensor noise that limits the observer takes the loop back towards the default.
+        let mut noisy = noise;
+        for (i, track) in noisy[..3].iter_mut().enumerate() {
+            // The observer's gain limited to half the configured one.
+            let sigma = 2.0 * c.config().noise_rate_limit / c.config().h[i];
+            track.variance = sigma * sigma;
+        }
+        let weights = c.identified_weights(&noisy);
+        assert!(
+            weights[..3].iter().all(|&w| (w - 0.5).abs() < 1e-9),
+            "{weights:?}"
+        );
+        // Without the identification the loop never moves.
+        let config = ControllerConfig {
+            plant_identification: false,
+            ..ControllerConfig::default()
+        };
+        let mut off = NdoSmc::new(config).unwrap();
+        off.initialize(0.0, &State::zeros()).unwrap();
+        let (mut y, mut past) = (State::zeros(), Vec::new());
+        run_late(&mut off, &mut y, &mut past, 400, step);
+        assert_eq!(
+            off.identified_weights(&off.observer().latest.noise),
+            [0.0; 4]
+        );
     }
 
     #[test]

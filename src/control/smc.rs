@@ -294,27 +294,35 @@ impl GainSchedule {
     }
 }
 
+/// The plant's loop gain over the nominal model's that [`loop_bandwidth`] leaves margin for
+/// when nothing is known of it: a plant inertia (or mass) half the nominal one.
+pub const UNKNOWN_GAIN_MARGIN: f64 = 2.0;
+
 /// The largest crossover frequency `w` (rad/s) that the actual-system loop may have with a
 /// communication step `step` (s), `latency_margin` samples of measurement delay it does not
-/// know of, and an actuator lag `actuator_lag` (s, first order).
+/// know of, an actuator lag `actuator_lag` (s, first order), and a plant whose loop gain
+/// may be up to `gain_margin` times the nominal model's.
 ///
 /// Each channel is a double integrator under a PD law (`delta = c*e + e'`, reaching gain
 /// `lambda`): its crossover is about `c + lambda`, where the PD leads by about 77 degrees
 /// when `c = w/3` and `lambda = 2w/3`. The loop delay `D = step*(1/2 + latency_margin)` (the
 /// hold, and the latency; the step's own delay is predicted away) and the lag cost
-/// `w*D + atan(w*tau)` of phase. The rule keeps that cost at most 0.85 rad at *twice* the
-/// crossover, so that a plant inertia half the nominal one (which doubles the crossover)
-/// still leaves about 25 degrees of margin (1 rad was measured to oscillate at a 10 ms step
-/// with 2 samples of latency and half the inertia: the motors' saturation and the sampled
-/// law cost more phase than the first-order picture). 0 or a non-finite step: no limit.
-pub fn loop_bandwidth(step: f64, latency_margin: f64, actuator_lag: f64) -> f64 {
+/// `w*D + atan(w*tau)` of phase. The rule keeps that cost at most 0.85 rad at `gain_margin`
+/// times the crossover, so that a plant gain that much larger than the nominal one (which
+/// moves the crossover there) still leaves some margin: with [`UNKNOWN_GAIN_MARGIN`], a
+/// plant inertia half the nominal one leaves about 25 degrees (1 rad was measured to
+/// oscillate at a 10 ms step with 2 samples of latency and half the inertia: the motors'
+/// saturation and the sampled law cost more phase than the first-order picture). 0 or a
+/// non-finite step: no limit.
+pub fn loop_bandwidth(step: f64, latency_margin: f64, actuator_lag: f64, gain_margin: f64) -> f64 {
     let delay = step * (0.5 + latency_margin.max(0.0));
     let tau = actuator_lag.max(0.0);
     if !(delay.is_finite() && tau.is_finite()) || (delay <= 0.0 && tau <= 0.0) {
         return f64::INFINITY;
     }
     const BUDGET: f64 = 0.85;
-    let cost = |w: f64| 2.0 * w * delay + (2.0 * w * tau).atan();
+    let margin = gain_margin.max(1.0);
+    let cost = |w: f64| margin * w * delay + (margin * w * tau).atan();
     // Without a delay the lag alone costs less than pi/2: the cost is monotonic, so bisect.
     let (mut lo, mut hi) = (0.0, 1.0);
     while cost(hi) < BUDGET {
@@ -339,6 +347,27 @@ mod tests {
     use super::*;
     use crate::fmi::spec::FmiEnumeration;
     use crate::physics::InertiaVariation;
+
+    #[test]
+    fn loop_bandwidth_solves_the_phase_budget() {
+        // Delay alone: margin * w * D = 0.85; lag alone: atan(margin * w * tau) = 0.85.
+        for margin in [1.0, 1.25, UNKNOWN_GAIN_MARGIN] {
+            let w = loop_bandwidth(1e-3, 2.0, 0.0, margin);
+            assert!((w - 0.85 / (margin * 2.5e-3)).abs() < 1e-9 * w, "{w}");
+            let w = loop_bandwidth(0.0, 0.0, 0.01, margin);
+            assert!(
+                (w - 0.85_f64.tan() / (margin * 0.01)).abs() < 1e-9 * w,
+                "{w}"
+            );
+        }
+        // Less margin, a higher crossover; a margin below 1 counts as 1.
+        assert!(loop_bandwidth(5e-3, 2.0, 0.01, 1.25) > loop_bandwidth(5e-3, 2.0, 0.01, 2.0));
+        assert_eq!(
+            loop_bandwidth(5e-3, 2.0, 0.01, 0.5),
+            loop_bandwidth(5e-3, 2.0, 0.01, 1.0)
+        );
+        assert_eq!(loop_bandwidth(0.0, 2.0, 0.0, 2.0), f64::INFINITY);
+    }
 
     #[test]
     fn switching_laws() {

@@ -15,6 +15,7 @@ import pytest
 
 from ndosmc_sim.envelope import fly, point_at
 from ndosmc_sim.master import CoSimResult
+from ndosmc_sim.metrics import recovery_time
 
 CHANNELS = ("phi", "theta", "psi", "z")
 GAINS = [f"input_gain_estimate{i}" for i in (1, 2, 3)]
@@ -84,3 +85,37 @@ def test_the_identified_plant_meets_the_steady_bar_at_5_ms(
         assert steady <= 1e-3, steady
     else:
         assert steady > 1e-3, steady
+
+
+@pytest.mark.parametrize(
+    ("step", "latency", "mass", "identify"),
+    [(1e-3, 0, 1.0, True), (5e-3, 2, 0.5, True), (5e-3, 2, 0.5, False)],
+)
+def test_the_identified_loop_recovers_the_attitude_within_table_2(
+    dist_paths: dict[str, Path], step: float, latency: int, mass: float, identify: bool
+) -> None:
+    # Once the latency is named, roll, pitch and yaw run at the identified plant's bandwidth
+    # with the surface slope at half of it: after the paper's onset at 6 s each is back
+    # within 1e-3 in Table 2's 0.3 s, at the nominal 1 ms point and at 5 ms with 2 samples of
+    # latency and half the mass; with the default rule (identification off) the 5 ms point
+    # takes more than twice as long.
+    record = [*(f"true_{c}" for c in CHANNELS), *(f"{c}_ref" for c in CHANNELS)]
+    point = point_at(
+        dist_paths["plant"],
+        dist_paths["controller"],
+        step=step,
+        latency=latency,
+        mass_factor=mass,
+        stop=8.0,
+        controller_extra={"plant_identification": identify},
+    )
+    res = fly(point, record)
+    recovery = {}
+    for c in CHANNELS[:3]:
+        e = res[f"true_{c}"] - res[f"{c}_ref"]
+        recovery[c], recovered = recovery_time(res.time, e, 6.0, 1e-3)
+        assert recovered, c
+    if identify:
+        assert max(recovery.values()) <= 0.3, recovery
+    else:
+        assert max(recovery.values()) > 0.6, recovery

@@ -451,18 +451,28 @@ def _reference_at(model: RefModel, t: float) -> tuple[np.ndarray, np.ndarray, np
     return value + dt * rate + 0.5 * dt * dt * accel, rate + dt * accel, accel
 
 
-def loop_bandwidth(step: float, latency_margin: float, actuator_lag: float) -> float:
+#: smc.rs UNKNOWN_GAIN_MARGIN; ndosmc.rs IDENTIFIED_GAIN_MARGIN, IDENTIFIED_LATENCY_MARGIN
+UNKNOWN_GAIN_MARGIN = 2.0
+IDENTIFIED_GAIN_MARGIN = 1.25
+IDENTIFIED_LATENCY_MARGIN = 0.5
+
+
+def loop_bandwidth(
+    step: float, latency_margin: float, actuator_lag: float, gain_margin: float
+) -> float:
     """The actual-system loop's largest crossover (rad/s) for a communication step ``step``,
-    ``latency_margin`` samples of unknown latency and a first-order actuator lag (s)
-    (src/control/smc.rs: the same cost, budget and bisection, so the same bits)."""
+    ``latency_margin`` samples of unknown latency, a first-order actuator lag (s) and a plant
+    loop gain up to ``gain_margin`` times the nominal one (src/control/smc.rs: the same cost,
+    budget and bisection, so the same bits)."""
     delay = step * (0.5 + max(latency_margin, 0.0))
     tau = max(actuator_lag, 0.0)
     if not (math.isfinite(delay) and math.isfinite(tau)) or (delay <= 0.0 and tau <= 0.0):
         return math.inf
     budget = 0.85
+    margin = gain_margin if gain_margin >= 1.0 else 1.0
 
     def cost(w: float) -> float:
-        return 2.0 * w * delay + math.atan(2.0 * w * tau)
+        return margin * w * delay + math.atan(margin * w * tau)
 
     lo, hi = 0.0, 1.0
     while cost(hi) < budget:
@@ -696,8 +706,10 @@ class NdoSmcModel:
         self.latest = ObserverPoint(0.0, np.zeros(N_STATES), np.zeros(4), NoiseTrack())
         self.held_u = np.zeros(4)
         self.last_step = 0.0
-        #: loop_bandwidth at last_step (infinite before the first step)
+        #: loop_bandwidth at last_step for the plant as configured and identified (infinite
+        #: before the first step)
         self.bandwidth = math.inf
+        self.identified_bandwidth = math.inf
         #: (start, end, u) of the applied commands, oldest first
         self.applied: list[tuple[float, float, np.ndarray]] = []
         #: matched-disturbance estimate and filtered d_hat' after the latest sample and after
@@ -829,7 +841,7 @@ class NdoSmcModel:
             self._shaper_advance(reference[3], h)
         self.held_u = np.array(applied, dtype=float)
         if h != self.last_step:
-            self.bandwidth = self._bandwidth_at(h)
+            self.bandwidth, self.identified_bandwidth = self._bandwidths_at(h)
         self.last_step = h
         self.applied.append((self.time, self.time + h, self.held_u))
         if len(self.applied) > APPLIED_HISTORY:
@@ -850,6 +862,7 @@ class NdoSmcModel:
         self.held_u = np.array([0.0, 0.0, 0.0, self.cfg.airframe.m * self.cfg.airframe.g])
         self.last_step = 0.0
         self.bandwidth = math.inf
+        self.identified_bandwidth = math.inf
         self.applied = []
         self.matched = np.zeros(4)
         self.matched_before = np.zeros(4)
@@ -886,9 +899,12 @@ class NdoSmcModel:
             start = self.anchor
         else:
             start = None
+        # the filters' gains as they are before the identifier takes the sample in (the
+        # loop's bandwidth depends on whether a latency is named)
+        gains = self._observer_filter_gains(start.noise) if start is not None else []
         if start is not None:
-            self.matched = self._matched_update(start, self.time, measured)
-            self.matched_rate = self._matched_rate_update(start)
+            self.matched = self._matched_update(start, self.time, measured, gains)
+            self.matched_rate = self._matched_rate_update(start, gains)
         # the latency's evidence grows with new samples only
         if self.time > self.latest.time:
             values = self._latency_values(self.latest, self.time, measured)
@@ -906,20 +922,60 @@ class NdoSmcModel:
                 self.time, measured, self.latest.estimate, self.latest.noise
             )
         if start is not None:
-            self.d_hat_rate = self._d_hat_rate_update(start, 1.0, self.d_hat_rate_before)
+            self.d_hat_rate = self._d_hat_rate_update(start, gains, 1.0, self.d_hat_rate_before)
             self.d_hat_fast_rate = self._d_hat_rate_update(
-                start, D_HAT_FAST_RATE_FACTOR, self.d_hat_fast_rate_before
+                start, gains, D_HAT_FAST_RATE_FACTOR, self.d_hat_fast_rate_before
             )
 
-    def _channel_bandwidths(self, noise: NoiseTrack) -> list[float]:
-        """``NdoSmc::channel_bandwidths``: within three times the noise-limited slope. (Its
-        altitude branch for a lengthened motor lead needs rotor-level actuation, which the
-        port refuses: ``actuator_lag`` is 0 here.)"""
+    def _identified_weights(self, noise: NoiseTrack) -> list[float]:
+        """``NdoSmc::identified_weights``: 0 until a latency is named (within the candidates),
+        for the altitude and at an identified gain's range edge; else the noise-limited
+        observer gain over the configured one."""
+        named = (
+            self._identifying()
+            and self.latency.latency_samples() is not None
+            and self.cfg.latency_margin <= LATENCY_CANDIDATES - 1
+        )
+        if not named:
+            return [0.0] * 4
+        ratios = self.input_gain_estimate()
+        low, high = INPUT_GAIN_RATIO_RANGE
         limit = self.cfg.noise_rate_limit
-        return [
-            min(self.bandwidth, 3.0 * limit / s) if limit > 0.0 and s > 0.0 else self.bandwidth
-            for s in noise.sigma()
+        out = [0.0] * 4
+        for i, (h, s) in enumerate(zip(self.cfg.h.tolist(), noise.sigma(), strict=True)):
+            if i < 3 and low < ratios[i] < high and math.isfinite(h) and h > 0.0:
+                out[i] = min(max(_noise_limited(h, limit, s) / h, 0.0), 1.0)
+        return out
+
+    def _channel_loops(self, noise: NoiseTrack) -> tuple[list[float], list[float], list[float]]:
+        """``NdoSmc::channel_loops``: ``(bandwidth, surface slope, reaching gain)`` per
+        channel, the bandwidth within three times the noise-limited slope, roll, pitch and
+        yaw moved towards the identified plant's rule by their weights. (Its altitude branch
+        for a lengthened motor lead needs rotor-level actuation, which the port refuses:
+        ``actuator_lag`` is 0 here.)"""
+        limit = self.cfg.noise_rate_limit
+        weights = self._identified_weights(noise)
+
+        def blend(start: float, end: float, w: float) -> float:
+            return start + (end - start) * w if w > 0.0 else start
+
+        bandwidth = []
+        for i, s in enumerate(noise.sigma()):
+            b = (
+                self.bandwidth
+                if i == 3
+                else blend(self.bandwidth, self.identified_bandwidth, weights[i])
+            )
+            bandwidth.append(min(b, 3.0 * limit / s) if limit > 0.0 and s > 0.0 else b)
+        slope = [blend(b / 3.0, b / 2.0, w) for b, w in zip(bandwidth, weights, strict=True)]
+        reaching = [
+            blend(2.0 / 3.0 * b, b / 2.0, w) for b, w in zip(bandwidth, weights, strict=True)
         ]
+        return bandwidth, slope, reaching
+
+    def _channel_bandwidths(self, noise: NoiseTrack) -> list[float]:
+        """``NdoSmc::channel_bandwidths``."""
+        return self._channel_loops(noise)[0]
 
     def _observer_filter_gains(self, noise: NoiseTrack) -> list[float]:
         """The matched observer's (and the d_hat' filter's) gains: within half the channel's
@@ -947,11 +1003,12 @@ class NdoSmcModel:
                 total = total + overlap * u
         return total / span
 
-    def _matched_update(self, start: ObserverPoint, time: float, sample: np.ndarray) -> np.ndarray:
+    def _matched_update(
+        self, start: ObserverPoint, time: float, sample: np.ndarray, gains: list[float]
+    ) -> np.ndarray:
         """The matched estimate after the interval from ``start`` to ``sample`` at ``time``: the
         measured mean rate acceleration minus the nominal model's with the mean applied command,
-        through the exact step of ``m' = g (residual - m)``."""
-        gains = self._observer_filter_gains(start.noise)
+        through the exact step of ``m' = g (residual - m)`` with the filter gains ``gains``."""
         interval = time - start.time
         if not (self.cfg.matched_gain > 0.0 and interval > 0.0):
             return self.matched_before
@@ -970,10 +1027,9 @@ class NdoSmcModel:
         m = self.matched_before
         return _filtered(m, blend, residual, RESIDUAL_LIMIT)
 
-    def _matched_rate_update(self, start: ObserverPoint) -> np.ndarray:
-        """The matched estimate's rate after its update from ``start``, filtered with its own
-        gains."""
-        gains = self._observer_filter_gains(start.noise)
+    def _matched_rate_update(self, start: ObserverPoint, gains: list[float]) -> np.ndarray:
+        """The matched estimate's rate after its update from ``start``, filtered with the
+        gains ``gains``."""
         interval = self.time - start.time
         if not (self.cfg.matched_gain > 0.0 and interval > 0.0):
             return self.matched_rate_before
@@ -982,11 +1038,10 @@ class NdoSmcModel:
         return _filtered(self.matched_rate_before, blend, rate, RESIDUAL_LIMIT)
 
     def _d_hat_rate_update(
-        self, start: ObserverPoint, factor: float, before: np.ndarray
+        self, start: ObserverPoint, gains: list[float], factor: float, before: np.ndarray
     ) -> np.ndarray:
         """The rate of ``d_hat`` after the observer's update from ``start``, filtered with the
-        matched observer's gains times ``factor`` from ``before``."""
-        gains = self._observer_filter_gains(start.noise)
+        matched observer's ``gains`` times ``factor`` from ``before``."""
         latest = self.latest
         interval = latest.time - start.time
         if factor != 1.0:  # NdoSmc::d_hat_fast_gains
@@ -1099,10 +1154,17 @@ class NdoSmcModel:
             matched[3] += lead
         return matched
 
-    def _bandwidth_at(self, step: float) -> float:
+    def _bandwidths_at(self, step: float) -> tuple[float, float]:
+        """``NdoSmc::bandwidths_at``: the rule for the plant as configured and identified."""
         if step > 0.0:
-            return loop_bandwidth(step, self.cfg.latency_margin, self.cfg.actuator_lag)
-        return math.inf
+            margin, lag = self.cfg.latency_margin, self.cfg.actuator_lag
+            return (
+                loop_bandwidth(step, margin, lag, UNKNOWN_GAIN_MARGIN),
+                loop_bandwidth(
+                    step, min(margin, IDENTIFIED_LATENCY_MARGIN), lag, IDENTIFIED_GAIN_MARGIN
+                ),
+            )
+        return math.inf, math.inf
 
     def _reference_over(self, step: float) -> RefModel:
         """The reference the law tracks now: the shaped one when ``reference_shaper`` (its
@@ -1333,13 +1395,13 @@ class NdoSmcModel:
         cfg = self.cfg
         matched = self._matched_in_law(float(thrust), self._altitude_matched_lead())
         d_rate = self.d_hat_rate if cfg.mode == "ndosmc" else _ZEROS4
-        # the loop's bandwidth per channel within the noise limit; the surface slope within a
-        # third of it
+        # the loop per channel within the noise limit: the surface slope and the reaching gain
+        # within their shares of its bandwidth
         if self.last_step > 0.0:
-            bandwidth = np.array(self._channel_bandwidths(self.latest.noise))
+            _, slope, reaching_cap = (np.array(v) for v in self._channel_loops(self.latest.noise))
         else:
-            bandwidth = np.full(4, math.inf)
-        c = np.minimum(cfg.c, bandwidth / 3.0)
+            slope = reaching_cap = np.full(4, math.inf)
+        c = np.minimum(cfg.c, slope)
         rate_error = x[1::2] + d_hat - rate
         delta = c * (x[0::2] - position) + rate_error
         equivalent = accel - drift - c * rate_error - matched - d_rate
@@ -1362,7 +1424,7 @@ class NdoSmcModel:
         if self.last_step > 0.0:
             limit = cfg.sampled_gain_limit
             sampled = limit / self.last_step if limit > 0.0 else math.inf
-            cap = np.minimum(sampled, 2.0 / 3.0 * bandwidth)
+            cap = np.minimum(sampled, reaching_cap)
             gain_cap = np.where(np.isfinite(cap), cap, 0.0)
         else:
             gain_cap = np.zeros(4)

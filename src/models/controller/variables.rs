@@ -238,8 +238,9 @@ crate::fmu_variables! {
         predict_stale_samples: parameter Boolean start(true) => { config.predict_stale_samples };
         /// Use what the response to the applied commands shows of the plant
         /// (latency_estimate, input_gain_estimate): the latency in the prediction and the
-        /// matched observer, the roll, pitch and yaw input gains in the law too (NDOSMC;
-        /// docs/CONTROLLER.md, "Plant identification and estimate lead")
+        /// matched observer, the roll, pitch and yaw input gains in the law too, and once the
+        /// latency is named a faster roll, pitch and yaw loop where the sensor noise allows
+        /// (NDOSMC; docs/CONTROLLER.md, "Plant identification and estimate lead")
         plant_identification: parameter Boolean start(true) => { config.plant_identification };
         /// Lead d_hat and the altitude's matched estimate by their filtered rates over how
         /// old they are (NDOSMC)
