@@ -159,14 +159,17 @@ impl LatencyIdentifier {
     /// where the command did not move). The slow disturbance is differenced away; the
     /// commands are known exactly, so sensor noise in `da` does not bias it.
     pub fn input_gain_ratios(&self) -> Option<[f64; 4]> {
+        self.measured_input_gains()
+            .map(|gains| gains.map(|gain| gain.unwrap_or(1.0)))
+    }
+
+    /// [`Self::input_gain_ratios`] where the command moved (`None` per channel where it did
+    /// not: the gain is then unknown, not 1).
+    pub fn measured_input_gains(&self) -> Option<[Option<f64>; 4]> {
         let k = self.latency_samples()?;
         Some(std::array::from_fn(|i| {
             let power = self.commanded_power[k][i];
-            if power > 0.0 {
-                self.cross[k][i] / power
-            } else {
-                1.0
-            }
+            (power > 0.0).then(|| self.cross[k][i] / power)
         }))
     }
 

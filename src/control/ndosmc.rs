@@ -111,6 +111,14 @@ pub const IDENTIFIED_GAIN_MARGIN: f64 = 1.25;
 /// half a sample is left for a latency that is not a whole number of samples.
 pub const IDENTIFIED_LATENCY_MARGIN: f64 = 0.5;
 
+/// The share of its configured gain that sensor noise may leave the observer with while a
+/// channel's loop is still the identified plant's in full; with less it moves back towards
+/// the default rule in proportion ([`NdoSmc::identified_weights`]). Measured on the noisy
+/// sub-grid (5 and 10 ms, both master orders, mass 0.5-1, seed 1; the envelope's noise leaves
+/// the attitude's observer 0.05 of its gain): the 10 ms yaw RMS 2.66e-3 / 1.95e-3 / 1.47e-3 rad
+/// with a share of 1 / 0.25 / 0.125, the steps at a rotor limit 0.24 / 0.34 / 1.03 % at 5 ms.
+pub const IDENTIFIED_NOISE_SHARE: f64 = 0.25;
+
 /// Relative tolerance when a requested time is matched with the controller's time.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
@@ -1110,8 +1118,9 @@ impl NdoSmc {
             self.bandwidth
         };
         let weights = self.identified_weights(noise);
+        // (`to != from` also keeps two infinite bandwidths from blending into NaN.)
         let blend = |from: f64, to: f64, w: f64| {
-            if w > 0.0 {
+            if w > 0.0 && to != from {
                 from + (to - from) * w
             } else {
                 from
@@ -1134,7 +1143,15 @@ impl NdoSmc {
             bandwidth,
             surface_slope: std::array::from_fn(|i| {
                 let w = bandwidth[i];
-                blend(w / 3.0, w / 2.0, weights[i])
+                let slope = blend(w / 3.0, w / 2.0, weights[i]);
+                // At half the crossover the slope could pass the noise limit (a third of the
+                // bandwidth's cap): it keeps that limit itself.
+                let sigma = noise[i].sigma();
+                if weights[i] > 0.0 && limit > 0.0 && sigma > 0.0 {
+                    slope.min(limit / sigma)
+                } else {
+                    slope
+                }
             }),
             reaching_gain: std::array::from_fn(|i| {
                 let w = bandwidth[i];
@@ -1144,32 +1161,37 @@ impl NdoSmc {
     }
 
     /// How far (0 to 1) each channel's loop moves to the identified plant's: 0 until the
-    /// plant identification (in use) has named the latency, with a `latency_margin` beyond
-    /// the latencies it tries, for the altitude (its gain is the mass, which only the matched
+    /// plant identification (in use) has named the latency, when it named the longest one it
+    /// tries (a longer one would read the same), with a `latency_margin` beyond the latencies
+    /// it tries, where the channel's command has not moved (its gain is unknown), for the
+    /// altitude (its gain is the mass, which only the matched
     /// estimate covers: a faster height loop destabilised the half-mass vehicle at 5 and
     /// 10 ms) and where an identified gain sits at the edge of [`INPUT_GAIN_RATIO_RANGE`];
-    /// otherwise the noise-limited observer gain over the configured one. A faster loop
-    /// passes more sensor noise to the rotors (measured, with the envelope's noise and the
-    /// identified rule in full: 7.6 % of the steps saturated at 5 ms, twice the activity), so
-    /// where the noise limits the observer the loop stays with the default rule.
+    /// otherwise the noise-limited observer gain over [`IDENTIFIED_NOISE_SHARE`] of the
+    /// configured one, at most 1. A faster loop passes more sensor noise to the rotors
+    /// (measured, with the envelope's noise and the identified rule in full: 7.6 % of the
+    /// steps saturated at 5 ms, twice the activity), so where the noise limits the observer
+    /// the loop moves back towards the default rule.
     pub fn identified_weights(&self, noise: &[NoiseTrack; 4]) -> [f64; 4] {
-        let tried = (LATENCY_CANDIDATES - 1) as f64;
+        let last = LATENCY_CANDIDATES - 1;
+        // The last candidate cannot be told from a longer latency than those tried.
         let named = self.identifying()
-            && self.latency.latency_samples().is_some()
-            && self.config.latency_margin <= tried;
-        if !named {
-            return [0.0; 4];
-        }
-        let ratios = self.input_gain_estimate();
+            && matches!(self.latency.latency_samples(), Some(k) if k < last)
+            && self.config.latency_margin <= last as f64;
+        let gains = match self.latency.measured_input_gains() {
+            Some(gains) if named => gains,
+            _ => return [0.0; 4],
+        };
         let (low, high) = INPUT_GAIN_RATIO_RANGE;
         let limit = self.config.noise_rate_limit;
         std::array::from_fn(|i| {
             let h = self.config.h[i];
-            let within = ratios[i] > low && ratios[i] < high;
+            let within = matches!(gains[i], Some(g) if g.is_finite() && g > low && g < high);
             if i == ALTITUDE || !within || !(h.is_finite() && h > 0.0) {
                 0.0
             } else {
-                (noise_limited_gain(h, limit, noise[i].sigma()) / h).clamp(0.0, 1.0)
+                let share = IDENTIFIED_NOISE_SHARE * h;
+                (noise_limited_gain(h, limit, noise[i].sigma()) / share).clamp(0.0, 1.0)
             }
         })
     }
@@ -1986,31 +2008,51 @@ mod tests {
             assert_eq!(loops.reaching_gain[i], identified / 2.0);
         }
         assert_eq!(loops.bandwidth[ALTITUDE], default);
-        // Sensor noise that limits the observer takes the loop back towards the default.
+        // Sensor noise that limits the observer takes the loop back towards the default: in
+        // full down to a quarter of the observer's gain, then in proportion.
         let mut noisy = noise;
-        for (i, track) in noisy[..3].iter_mut().enumerate() {
-            // The observer's gain limited to half the configured one.
-            let sigma = 2.0 * c.config().noise_rate_limit / c.config().h[i];
-            track.variance = sigma * sigma;
+        for (share, expected) in [(0.5, 1.0), (0.125, 0.5), (0.025, 0.1)] {
+            for (i, track) in noisy[..3].iter_mut().enumerate() {
+                let sigma = c.config().noise_rate_limit / (share * c.config().h[i]);
+                track.variance = sigma * sigma;
+            }
+            let weights = c.identified_weights(&noisy);
+            assert!(
+                weights[..3].iter().all(|&w| (w - expected).abs() < 1e-9),
+                "{share}: {weights:?}"
+            );
+            let moved = c.channel_loops(&noisy).bandwidth[0];
+            let between = default + expected * (identified - default);
+            assert!(
+                (moved - between).abs() < 1e-9 * identified,
+                "{moved} vs {between}"
+            );
         }
-        let weights = c.identified_weights(&noisy);
-        assert!(
-            weights[..3].iter().all(|&w| (w - 0.5).abs() < 1e-9),
-            "{weights:?}"
-        );
-        // Without the identification the loop never moves.
-        let config = ControllerConfig {
-            plant_identification: false,
-            ..ControllerConfig::default()
-        };
-        let mut off = NdoSmc::new(config).unwrap();
-        off.initialize(0.0, &State::zeros()).unwrap();
-        let (mut y, mut past) = (State::zeros(), Vec::new());
-        run_late(&mut off, &mut y, &mut past, 400, step);
-        assert_eq!(
-            off.identified_weights(&off.observer().latest.noise),
-            [0.0; 4]
-        );
+        // Without the identification the loop never moves; nor with a latency margin beyond
+        // the latencies the identifier tries.
+        let unmoved = [
+            ControllerConfig {
+                plant_identification: false,
+                ..ControllerConfig::default()
+            },
+            ControllerConfig {
+                latency_margin: 4.0,
+                ..ControllerConfig::default()
+            },
+        ];
+        for config in unmoved {
+            let margin = config.latency_margin;
+            let mut off = NdoSmc::new(config).unwrap();
+            off.initialize(0.0, &State::zeros()).unwrap();
+            let (mut y, mut past) = (State::zeros(), Vec::new());
+            run_late(&mut off, &mut y, &mut past, 400, step);
+            let noise = off.observer().latest.noise;
+            assert_eq!(off.identified_weights(&noise), [0.0; 4]);
+            let default = loop_bandwidth(step, margin, 0.0, UNKNOWN_GAIN_MARGIN);
+            let loops = off.channel_loops(&noise);
+            assert_eq!(loops.bandwidth, [default; 4]);
+            assert_eq!(loops.surface_slope, [default / 3.0; 4]);
+        }
     }
 
     #[test]

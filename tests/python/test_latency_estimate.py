@@ -27,17 +27,19 @@ def _fly(
     latency: int,
     inertia: float,
     *,
+    mass: float = 1.0,
     seed: int | None = None,
     stop: float = 8.0,
     extra: dict[str, Any] | None = None,
     record: list[str],
 ) -> CoSimResult:
-    """The paper's scenario at an envelope point (Gauss-Seidel, nominal mass)."""
+    """The paper's scenario at an envelope point (Gauss-Seidel)."""
     point = point_at(
         dist["plant"],
         dist["controller"],
         step=step,
         latency=latency,
+        mass_factor=mass,
         inertia_factor=inertia,
         stop=stop,
         seed=seed,
@@ -87,35 +89,34 @@ def test_the_identified_plant_meets_the_steady_bar_at_5_ms(
         assert steady > 1e-3, steady
 
 
-@pytest.mark.parametrize(
-    ("step", "latency", "mass", "identify"),
-    [(1e-3, 0, 1.0, True), (5e-3, 2, 0.5, True), (5e-3, 2, 0.5, False)],
-)
+@pytest.mark.parametrize(("step", "latency", "mass"), [(1e-3, 0, 1.0), (5e-3, 2, 0.5)])
 def test_the_identified_loop_recovers_the_attitude_within_table_2(
-    dist_paths: dict[str, Path], step: float, latency: int, mass: float, identify: bool
+    dist_paths: dict[str, Path], step: float, latency: int, mass: float
 ) -> None:
     # Once the latency is named, roll, pitch and yaw run at the identified plant's bandwidth
     # with the surface slope at half of it: after the paper's onset at 6 s each is back
     # within 1e-3 in Table 2's 0.3 s, at the nominal 1 ms point and at 5 ms with 2 samples of
-    # latency and half the mass; with the default rule (identification off) the 5 ms point
-    # takes more than twice as long.
-    record = [*(f"true_{c}" for c in CHANNELS), *(f"{c}_ref" for c in CHANNELS)]
-    point = point_at(
-        dist_paths["plant"],
-        dist_paths["controller"],
-        step=step,
-        latency=latency,
-        mass_factor=mass,
-        stop=8.0,
-        controller_extra={"plant_identification": identify},
-    )
-    res = fly(point, record)
-    recovery = {}
-    for c in CHANNELS[:3]:
-        e = res[f"true_{c}"] - res[f"{c}_ref"]
-        recovery[c], recovered = recovery_time(res.time, e, 6.0, 1e-3)
-        assert recovered, c
-    if identify:
-        assert max(recovery.values()) <= 0.3, recovery
-    else:
-        assert max(recovery.values()) > 0.6, recovery
+    # latency and half the mass. With the identification off (the default rule, and neither
+    # the identified latency nor gains) the same flights take more than twice as long.
+    record = [
+        *(f"true_{c}" for c in CHANNELS),
+        *(f"{c}_ref" for c in CHANNELS),
+        "latency_estimate",
+    ]
+    worst = {}
+    for identify in (True, False):
+        extra = {"plant_identification": identify}
+        res = _fly(dist_paths, step, latency, 1.0, mass=mass, extra=extra, record=record)
+        if identify:
+            # the loop moved: the latency was named before the onset
+            named = res["latency_estimate"][res.time >= 6.0]
+            assert np.all(np.abs(named - latency * step) < 1e-9)
+        recovery = []
+        for c in CHANNELS[:3]:
+            e = res[f"true_{c}"] - res[f"{c}_ref"]
+            time, recovered = recovery_time(res.time, e, 6.0, 1e-3)
+            assert recovered, (identify, c)
+            recovery.append(time)
+        worst[identify] = max(recovery)
+    assert worst[True] <= 0.3, worst
+    assert worst[False] > 2.0 * worst[True], worst

@@ -451,10 +451,12 @@ def _reference_at(model: RefModel, t: float) -> tuple[np.ndarray, np.ndarray, np
     return value + dt * rate + 0.5 * dt * dt * accel, rate + dt * accel, accel
 
 
-#: smc.rs UNKNOWN_GAIN_MARGIN; ndosmc.rs IDENTIFIED_GAIN_MARGIN, IDENTIFIED_LATENCY_MARGIN
+#: smc.rs UNKNOWN_GAIN_MARGIN; ndosmc.rs IDENTIFIED_GAIN_MARGIN, IDENTIFIED_LATENCY_MARGIN and
+#: IDENTIFIED_NOISE_SHARE
 UNKNOWN_GAIN_MARGIN = 2.0
 IDENTIFIED_GAIN_MARGIN = 1.25
 IDENTIFIED_LATENCY_MARGIN = 0.5
+IDENTIFIED_NOISE_SHARE = 0.25
 
 
 def loop_bandwidth(
@@ -928,23 +930,30 @@ class NdoSmcModel:
             )
 
     def _identified_weights(self, noise: NoiseTrack) -> list[float]:
-        """``NdoSmc::identified_weights``: 0 until a latency is named (within the candidates),
-        for the altitude and at an identified gain's range edge; else the noise-limited
-        observer gain over the configured one."""
+        """``NdoSmc::identified_weights``: 0 until a latency other than the longest candidate
+        is named (with a latency margin within the candidates), for the altitude, where a
+        command did not move and at an identified gain's range edge; else the noise-limited
+        observer gain over IDENTIFIED_NOISE_SHARE of the configured one, at most 1."""
+        last = LATENCY_CANDIDATES - 1
+        samples = self.latency.latency_samples()
         named = (
             self._identifying()
-            and self.latency.latency_samples() is not None
-            and self.cfg.latency_margin <= LATENCY_CANDIDATES - 1
+            and samples is not None
+            and samples < last
+            and self.cfg.latency_margin <= last
         )
-        if not named:
+        gains = self.latency.measured_input_gains()
+        if not named or gains is None:
             return [0.0] * 4
-        ratios = self.input_gain_estimate()
         low, high = INPUT_GAIN_RATIO_RANGE
         limit = self.cfg.noise_rate_limit
         out = [0.0] * 4
         for i, (h, s) in enumerate(zip(self.cfg.h.tolist(), noise.sigma(), strict=True)):
-            if i < 3 and low < ratios[i] < high and math.isfinite(h) and h > 0.0:
-                out[i] = min(max(_noise_limited(h, limit, s) / h, 0.0), 1.0)
+            g = gains[i]
+            within = g is not None and math.isfinite(g) and low < g < high
+            if i < 3 and within and math.isfinite(h) and h > 0.0:
+                share = IDENTIFIED_NOISE_SHARE * h
+                out[i] = min(max(_noise_limited(h, limit, s) / share, 0.0), 1.0)
         return out
 
     def _channel_loops(self, noise: NoiseTrack) -> tuple[list[float], list[float], list[float]]:
@@ -957,7 +966,7 @@ class NdoSmcModel:
         weights = self._identified_weights(noise)
 
         def blend(start: float, end: float, w: float) -> float:
-            return start + (end - start) * w if w > 0.0 else start
+            return start + (end - start) * w if w > 0.0 and end != start else start
 
         bandwidth = []
         for i, s in enumerate(noise.sigma()):
@@ -967,7 +976,11 @@ class NdoSmcModel:
                 else blend(self.bandwidth, self.identified_bandwidth, weights[i])
             )
             bandwidth.append(min(b, 3.0 * limit / s) if limit > 0.0 and s > 0.0 else b)
-        slope = [blend(b / 3.0, b / 2.0, w) for b, w in zip(bandwidth, weights, strict=True)]
+        slope = []
+        for b, w, s in zip(bandwidth, weights, noise.sigma(), strict=True):
+            c = blend(b / 3.0, b / 2.0, w)
+            # the slope keeps the noise limit itself where it is above a third of the cap
+            slope.append(min(c, limit / s) if w > 0.0 and limit > 0.0 and s > 0.0 else c)
         reaching = [
             blend(2.0 / 3.0 * b, b / 2.0, w) for b, w in zip(bandwidth, weights, strict=True)
         ]
@@ -1527,13 +1540,18 @@ class LatencyIdentifier:
         return int(self.named) - 1 if self.named >= 1.0 else None
 
     def input_gain_ratios(self) -> list[float] | None:
+        gains = self.measured_input_gains()
+        return None if gains is None else [1.0 if g is None else g for g in gains]
+
+    def measured_input_gains(self) -> list[float | None] | None:
+        """``LatencyIdentifier::measured_input_gains``: None where the command did not move."""
         k = self.latency_samples()
         if k is None:
             return None
         return [
             self.cross[k][i] / self.commanded_power[k][i]
             if self.commanded_power[k][i] > 0.0
-            else 1.0
+            else None
             for i in range(4)
         ]
 
