@@ -885,16 +885,17 @@ impl NdoSmc {
     }
 
     /// The lead the law adds to the altitude's matched estimate: its filtered rate over the
-    /// filter's lag `1/g` plus [`Self::estimate_lead_time`] (the mass's 1 rad/s wave is what
-    /// it lags behind; led in roll, pitch and yaw too, it destabilised the loop:
-    /// docs/CONTROLLER.md); `None` without a lead. The same for every thrust: computed once
-    /// per output, not per predicted interval.
-    fn altitude_matched_lead(&self) -> Option<f64> {
+    /// filter's lag `1/g` (with the loop's `bandwidth` per channel, [`Self::channel_loops`])
+    /// plus [`Self::estimate_lead_time`] (the mass's 1 rad/s wave is what it lags behind; led
+    /// in roll, pitch and yaw too, it destabilised the loop: docs/CONTROLLER.md); `None`
+    /// without a lead. The same for every thrust and predicted interval: computed once per
+    /// output.
+    fn altitude_matched_lead(&self, bandwidth: &[f64; 4]) -> Option<f64> {
         let lead = self.estimate_lead_time();
         if lead <= 0.0 {
             return None;
         }
-        let lag = 1.0 / self.filter_gains(&self.observer.latest.noise)[ALTITUDE];
+        let lag = 1.0 / self.filter_gains_within(bandwidth)[ALTITUDE];
         (lag.is_finite() && lag > 0.0).then(|| (lag + lead) * self.matched_rate[ALTITUDE])
     }
 
@@ -1019,7 +1020,8 @@ impl NdoSmc {
         // The PID's integrators move with the sample and reference the applied output was
         // computed from: the one taken in before this step with predicted timing.
         let pid_inputs = |c: &Self| -> (State, ReferenceSample) {
-            let (x, _) = c.plant_state_now(&[0.0; 4]);
+            // (No matched lead: the PID's estimates are not led.)
+            let (x, _) = c.plant_state_now(&[0.0; 4], None);
             (x, c.reference_over(c.last_step).at(c.time))
         };
         let mut pid_sample = (self.config.mode == Mode::Pid && !self.output_reads_measurement())
@@ -1220,7 +1222,11 @@ impl NdoSmc {
     /// The matched observer's and the `d_hat'` filter's gains per channel: within half the
     /// channel's bandwidth.
     fn filter_gains(&self, noise: &[NoiseTrack; 4]) -> [f64; 4] {
-        let bandwidth = self.channel_bandwidths(noise);
+        self.filter_gains_within(&self.channel_bandwidths(noise))
+    }
+
+    /// [`Self::filter_gains`] for the loop's `bandwidth` per channel.
+    fn filter_gains_within(&self, bandwidth: &[f64; 4]) -> [f64; 4] {
         std::array::from_fn(|i| self.config.matched_gain.min(0.5 * bandwidth[i]))
     }
 
@@ -1363,7 +1369,7 @@ impl NdoSmc {
     /// e.g. an open-loop input table) is used as it is, since extrapolating it with the
     /// control that reacts to the extrapolation would close a loop through the prediction
     /// alone.
-    fn plant_state_now(&self, d_hat: &[f64; 4]) -> (State, f64) {
+    fn plant_state_now(&self, d_hat: &[f64; 4], altitude_lead: Option<f64>) -> (State, f64) {
         let latest = &self.observer.latest;
         let taken = latest.time - self.delay_in_use();
         let age = (self.time - taken).max(0.0);
@@ -1386,7 +1392,7 @@ impl NdoSmc {
             return (latest.sample, age);
         }
         let airframe = &self.config.airframe;
-        let (ratio, altitude_lead) = (self.input_gain_ratios(), self.altitude_matched_lead());
+        let ratio = self.input_gain_ratios();
         let mut x = *as_array(&latest.sample);
         let mut from = taken;
         for interval in &intervals[first..] {
@@ -1429,8 +1435,9 @@ impl NdoSmc {
         // The estimate is the mean over the last sample interval: led by its rate over its
         // age, the kinematic cancellation is where the disturbance is now.
         let d_hat: [f64; 4] = std::array::from_fn(|i| d_hat[i] + lead * d_rate[i]);
-        let (x, sample_age) = self.plant_state_now(&d_hat);
         if config.mode == Mode::Pid {
+            // (Nothing is led in the PID baseline: `estimate_lead` is NDOSMC's.)
+            let (x, sample_age) = self.plant_state_now(&d_hat, None);
             let command = self.pid.output(&x, &reference)?;
             return Ok(ControlOutput {
                 u: command.u,
@@ -1444,6 +1451,11 @@ impl NdoSmc {
                 plant: x,
             });
         }
+        // The loop's bandwidth per channel, within the sensor noise's limit (once per output:
+        // the matched lead, the prediction and both passes of the law use it).
+        let channel = self.channel_loops(&self.observer.latest.noise);
+        let altitude_lead = self.altitude_matched_lead(&channel.bandwidth);
+        let (x, sample_age) = self.plant_state_now(&d_hat, altitude_lead);
         let target = match config.mode {
             // The traditional SMC tracks the reference itself: its "nominal trajectory" is
             // the reference and its desired acceleration is ref''.
@@ -1455,10 +1467,10 @@ impl NdoSmc {
         // through the actuators together with the thrust it follows; the altitude channel's
         // does not depend on it, so a first pass gives that thrust.
         let held = self.held_u[3];
-        // The loop's bandwidth per channel, within the sensor noise's limit; unknown before
-        // the first step, when plant and nominal model still coincide.
+        // The gains' limits are unknown before the first step, when plant and nominal model
+        // still coincide.
         let loops = if self.last_step > 0.0 {
-            self.channel_loops(&self.observer.latest.noise)
+            channel
         } else {
             ChannelLoops {
                 bandwidth: [f64::INFINITY; 4],
@@ -1466,7 +1478,9 @@ impl NdoSmc {
                 reaching_gain: [f64::INFINITY; 4],
             }
         };
-        let mut law = self.actual_system_law(&x, target, &d_hat, held, &loops)?;
+        let law_with =
+            |thrust| self.actual_system_law(&x, target, &d_hat, thrust, &loops, altitude_lead);
+        let mut law = law_with(held)?;
         if config.mode == Mode::Ndosmc {
             // Within 2 % of the hover thrust of what was applied: the slow changes of the
             // thrust (a varying mass, a climb) are followed at once, a sudden one (the
@@ -1475,7 +1489,7 @@ impl NdoSmc {
             // latency 2, half-mass-and-inertia point was 0.78 rad; with the band 0.34).
             let band = MATCHED_THRUST_BAND * config.airframe.hover_thrust();
             let thrust = held + (law.u[3] - held).clamp(-band, band);
-            law = self.actual_system_law(&x, target, &d_hat, thrust, &loops)?;
+            law = law_with(thrust)?;
         }
         let LawOutput { u, delta, gain } = law;
         if !u
@@ -1510,8 +1524,9 @@ impl NdoSmc {
     /// shows Remark 3's steady error `d/c`, not a reaching-law artefact.
     ///
     /// `thrust` (N) is the collective thrust the matched estimate is taken at
-    /// ([`Self::matched_at`]); `loops` the loop's bandwidth and surface fraction per channel
-    /// ([`Self::channel_loops`]).
+    /// ([`Self::matched_at`]); `loops` the loop's bandwidth, surface slope and reaching gain
+    /// per channel ([`Self::channel_loops`]); `altitude_lead` the altitude's matched lead
+    /// ([`Self::altitude_matched_lead`]).
     fn actual_system_law(
         &self,
         x: &State,
@@ -1519,6 +1534,7 @@ impl NdoSmc {
         d_hat: &[f64; 4],
         thrust: f64,
         loops: &ChannelLoops,
+        altitude_lead: Option<f64>,
     ) -> Result<LawOutput, ControlError> {
         let config = &self.config;
         let airframe = &config.airframe;
@@ -1543,8 +1559,10 @@ impl NdoSmc {
         };
         let mut delta = [0.0; 4];
         let mut equivalent = [0.0; 4];
-        let lead = self.altitude_matched_lead();
-        let (matched, d_rate) = (self.matched_in_law(thrust, lead), self.d_hat_rate());
+        let (matched, d_rate) = (
+            self.matched_in_law(thrust, altitude_lead),
+            self.d_hat_rate(),
+        );
         for i in 0..N_CHANNELS {
             let (p, r) = (position_index(i), rate_index(i));
             // The surface slope within its share of the crossover.
@@ -2145,7 +2163,10 @@ mod tests {
         let held = c.held_input();
         let out = c.output(t).unwrap();
         assert!((out.sample_age - 1e-3).abs() < 1e-12);
-        let predicted = c.plant_state_now(&[0.0; 4]).0;
+        let bandwidth = c.channel_bandwidths(&c.observer().latest.noise);
+        let predicted = c
+            .plant_state_now(&[0.0; 4], c.altitude_matched_lead(&bandwidth))
+            .0;
         let truth = x;
         for k in 0..8 {
             assert!(
