@@ -100,6 +100,13 @@ pub const D_HAT_FAST_RATE_FACTOR: f64 = 16.0;
 /// at 0.079 s.
 pub const D_HAT_FAST_RATE_SPAN: f64 = 0.25;
 
+/// The longest lag (s) of the altitude's `d_hat` that sensor noise may add and the law
+/// leads ([`NdoSmc::observer_noise_lag`]): the envelope's height noise needs 0.2 s. A tiny
+/// `noise_rate_limit` leaves the observer almost still, and leading it by `1/h_eff` would
+/// extrapolate its noise over seconds; over a quarter second a wave as fast as 1 rad/s is
+/// led within 3 % of its amplitude.
+pub const NOISE_LAG_MAX: f64 = 0.25;
+
 /// The loop-gain margin of the bandwidth rule ([`loop_bandwidth`]) for roll, pitch and yaw
 /// once the plant identification has named the latency and the law divides by the
 /// identified input gains: what is left is the gains' error (within -3.5..+2.6 % without
@@ -853,6 +860,31 @@ impl NdoSmc {
         age + self.last_step
     }
 
+    /// The lag (s) sensor noise adds to the altitude's `d_hat`, which the law leads it by with
+    /// `estimate_lead` (0 for the other channels and without noise): the observer tracks a
+    /// ramp of the disturbance `1/h` behind, and the noise limit cuts `h` to `h_eff`
+    /// ([`DisturbanceObserver::effective_gain`]), so the estimate is led by `1/h_eff - 1/h`
+    /// more, at most [`NOISE_LAG_MAX`]. Under the envelope's 1 cm height noise `h_eff` is
+    /// 5 1/s: the estimate of the paper's wave lagged by 0.05 m/s and the height sat 3.6 cm
+    /// above its set-point at 10 ms (RMS 4.0e-2 m, bar 3e-2). Roll, pitch and yaw are not
+    /// led: their lag (20 ms under the envelope's noise) left errors within the bars, and
+    /// leading it doubled the noise of their estimates (rotors at a limit in 1.45 % of the
+    /// steps at 5 ms, half mass, 3x inertia; 0.89 % with the altitude alone, bar 1 %).
+    fn observer_noise_lag(&self) -> [f64; 4] {
+        let mut lag = [0.0; 4];
+        if self.estimate_lead_time() <= 0.0 {
+            return lag;
+        }
+        let (h, h_eff) = (
+            self.config.h[ALTITUDE],
+            self.observer.effective_gain()[ALTITUDE],
+        );
+        if h_eff > 0.0 && h_eff < h {
+            lag[ALTITUDE] = (1.0 / h_eff - 1.0 / h).min(NOISE_LAG_MAX);
+        }
+        lag
+    }
+
     /// The gains of the faster `d_hat'` filter over the interval from `from_time` to now:
     /// [`D_HAT_FAST_RATE_FACTOR`] times the matched observer's `gains`, at most
     /// [`D_HAT_FAST_RATE_SPAN`] over the interval (so that it still averages a few samples of
@@ -1434,7 +1466,8 @@ impl NdoSmc {
         let d_rate = self.d_hat_lead_rate();
         // The estimate is the mean over the last sample interval: led by its rate over its
         // age, the kinematic cancellation is where the disturbance is now.
-        let d_hat: [f64; 4] = std::array::from_fn(|i| d_hat[i] + lead * d_rate[i]);
+        let noise_lag = self.observer_noise_lag();
+        let d_hat: [f64; 4] = std::array::from_fn(|i| d_hat[i] + (lead + noise_lag[i]) * d_rate[i]);
         if config.mode == Mode::Pid {
             // (Nothing is led in the PID baseline: `estimate_lead` is NDOSMC's.)
             let (x, sample_age) = self.plant_state_now(&d_hat, None);
@@ -2071,6 +2104,51 @@ mod tests {
             assert_eq!(loops.bandwidth, [default; 4]);
             assert_eq!(loops.surface_slope, [default / 3.0; 4]);
         }
+    }
+
+    #[test]
+    fn the_height_estimate_is_led_over_the_lag_the_noise_adds() {
+        // A climb whose kinematic disturbance ramps, `z' = dz + a t` with `dz = 0`, measured
+        // every 10 ms with height noise alternating by 1 cm (read as 1 cm of white noise,
+        // the envelope's, whose lag is within NOISE_LAG_MAX): the noise limit cuts the
+        // observer's gain to `h_eff`, so its estimate trails the ramp by `a/h_eff`; the law's
+        // estimate is led by that lag (and the sample's age) and trails by none of it.
+        let (step, ramp, sigma) = (1e-2, 0.1, 5e-3);
+        let mut c = started();
+        let mut led_error = Vec::new();
+        let mut raw_error = Vec::new();
+        for k in 0..1000 {
+            let t = c.time();
+            let mut x = State::zeros();
+            let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+            x[6] = 0.5 * ramp * t * t + sign * sigma;
+            c.set_measurement(&x);
+            let out = c.output(t).unwrap();
+            if k >= 900 {
+                led_error.push(out.d_hat[ALTITUDE] - ramp * t);
+                raw_error.push(c.observer().estimate()[ALTITUDE] - ramp * t);
+            }
+            c.advance(t, step, out.u).unwrap();
+        }
+        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+        let h_eff = c.observer().effective_gain()[ALTITUDE];
+        assert!(h_eff < 0.01 * c.config().h[ALTITUDE], "{h_eff}");
+        let lag = ramp / h_eff;
+        let (raw, led) = (mean(&raw_error), mean(&led_error));
+        assert!((raw + lag).abs() < 0.25 * lag, "raw {raw} vs {lag}");
+        assert!(led.abs() < 0.1 * lag, "led {led} vs {lag}");
+        // Roll, pitch and yaw are not led over a lag; with the lead off nothing is.
+        assert_eq!(c.observer_noise_lag()[..3], [0.0; 3]);
+        let lag_now = c.observer_noise_lag()[ALTITUDE];
+        assert!(lag_now > 0.0 && lag_now <= NOISE_LAG_MAX, "{lag_now}");
+        let mut off = NdoSmc::new(ControllerConfig {
+            estimate_lead: false,
+            ..ControllerConfig::default()
+        })
+        .unwrap();
+        off.initialize(0.0, &State::zeros()).unwrap();
+        off.observer = c.observer;
+        assert_eq!(off.observer_noise_lag(), [0.0; 4]);
     }
 
     #[test]

@@ -143,6 +143,19 @@ PORT_CASES: dict[str, tuple[dict[str, Any], dict[str, Any], str]] = {
     # the round-off-level estimate bind (and a Jacobi run, whose stale samples the observer
     # differentiates in steps, gives it more to see).
     "noise limit binding": ({}, {"noise_rate_limit": 1e-9}, "gauss-seidel"),
+    # A wave on the height's kinematic disturbance at 3000 rad/s alternates its samples at
+    # 1 ms, which the observer reads as height noise: the altitude's estimate is led by the
+    # lag the limit adds (NOISE_LAG_MAX binds with the tighter limit).
+    "noise limit binding on the height, led": (
+        {"dist_omega": 3000.0},
+        {"noise_rate_limit": 1e-2},
+        "gauss-seidel",
+    ),
+    "noise limit binding on the height, lead capped": (
+        {"dist_omega": 3000.0},
+        {"noise_rate_limit": 1e-3},
+        "gauss-seidel",
+    ),
     "noise limit binding, Jacobi": (
         MATCHED,
         MATCHED_BOUND | {"noise_rate_limit": 1e-9},

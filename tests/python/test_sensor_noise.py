@@ -33,7 +33,7 @@ def _point(mode: str, step: float, seed: int | None, dist: dict[str, Path]) -> d
     }
 
 
-@pytest.mark.parametrize("step", [1e-3, 5e-3])
+@pytest.mark.parametrize("step", [1e-3, 5e-3, 1e-2])
 def test_noisy_flight_meets_the_noise_bars(dist_paths: dict[str, Path], step: float) -> None:
     ndosmc = run_point(_point("ndosmc", step, 1, dist_paths))
     pid = run_point(_point("pid", step, 1, dist_paths))

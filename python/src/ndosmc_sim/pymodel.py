@@ -452,11 +452,12 @@ def _reference_at(model: RefModel, t: float) -> tuple[np.ndarray, np.ndarray, np
 
 
 #: smc.rs UNKNOWN_GAIN_MARGIN; ndosmc.rs IDENTIFIED_GAIN_MARGIN, IDENTIFIED_LATENCY_MARGIN and
-#: IDENTIFIED_NOISE_SHARE
+#: IDENTIFIED_NOISE_SHARE; NOISE_LAG_MAX
 UNKNOWN_GAIN_MARGIN = 2.0
 IDENTIFIED_GAIN_MARGIN = 1.25
 IDENTIFIED_LATENCY_MARGIN = 0.5
 IDENTIFIED_NOISE_SHARE = 0.25
+NOISE_LAG_MAX = 0.25
 
 
 def loop_bandwidth(
@@ -1134,6 +1135,20 @@ class NdoSmcModel:
         age = min(max(self.time - (self.latest.time - delay), 0.0), delay + interval)
         return age + self.last_step
 
+    def _observer_noise_lag(self) -> np.ndarray:
+        """``NdoSmc::observer_noise_lag``: ``1/h_eff - 1/h`` for the altitude where the noise
+        limit cuts its observer's gain, at most ``NOISE_LAG_MAX``, with ``estimate_lead``
+        (zeros otherwise and for roll, pitch and yaw)."""
+        lag = np.zeros(4)
+        if self._estimate_lead_time() <= 0.0:
+            return lag
+        h = float(self.cfg.h[3])
+        sigma = self.latest.noise.sigma()[3]
+        effective = _noise_limited(h, self.cfg.noise_rate_limit, sigma)
+        if 0.0 < effective < h:
+            lag[3] = min(1.0 / effective - 1.0 / h, NOISE_LAG_MAX)
+        return lag
+
     def _d_hat_lead_rate(self) -> np.ndarray:
         """``NdoSmc::d_hat_lead_rate``: the slope limiter of the filtered and the faster
         filtered ``d_hat'``."""
@@ -1369,8 +1384,10 @@ class NdoSmcModel:
         ref = _reference_at(self._reference_over(self.last_step), self.time)
         u_n, s, drift_n, gain_n = self._tracking(self.nominal, ref)
         d_hat = self.latest.estimate if cfg.mode == "ndosmc" else np.zeros(4)
-        # led over its age by the limited rate (0 without estimate_lead)
-        d_hat = d_hat + self._estimate_lead_time() * self._d_hat_lead_rate()
+        # led over its age, and over the lag the noise adds, by the limited rate (0 without
+        # estimate_lead)
+        lead = self._estimate_lead_time() + self._observer_noise_lag()
+        d_hat = d_hat + lead * self._d_hat_lead_rate()
         x, age = self._state_now(d_hat)
         xs = x.tolist()
         _checked_gain(cfg.coef, xs)
