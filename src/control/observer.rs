@@ -115,6 +115,32 @@ pub fn noise_limited_gain(h: f64, limit: f64, sigma: f64) -> f64 {
     }
 }
 
+/// How many of the noise estimate's products the observer waits for before its gain may
+/// follow the noise limit ([`start_up_blend`]): their plain mean scatters by about half its
+/// value at 16, which moves the limited gain by about a quarter.
+pub const NOISE_START_PRODUCTS: f64 = 16.0;
+
+/// The weight of the new `d_meas` in the estimate with a noise limit: the plain mean of the
+/// `d_meas` taken in so far until the noise estimate `track` (before this one) has
+/// [`NOISE_START_PRODUCTS`] products, then the limited gain's `filter` weight, and never
+/// less than the plain mean's.
+///
+/// Before the noise is known the gain is the full `h`, so the first samples went into the
+/// estimate with all of their noise; the limit that follows then holds it (measured with the
+/// envelope's 1 cm height noise at 5 ms: `d_hat` of the height 2.4 m/s after 0.1 s, where the
+/// disturbance is 0, and the 2x-heavy vehicle fell 1.8 m at the start). The plain mean of
+/// `d_meas` telescopes, `(p_n - p_0)/(t_n - t_0)` minus the rates' mean, so its noise falls
+/// with the number of samples, not its root; a disturbance present from the start is its
+/// mean at once, as a filter started from 0 is not.
+pub fn start_up_blend(filter: f64, track: &NoiseTrack) -> f64 {
+    let mean = 1.0 / (track.known + 1.0);
+    if track.known - 2.0 < NOISE_START_PRODUCTS {
+        mean
+    } else {
+        filter.max(mean)
+    }
+}
+
 /// One consumed sample and the estimate after it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ObserverPoint {
@@ -230,9 +256,14 @@ impl DisturbanceObserver {
         for (i, d_hat) in estimate.iter_mut().enumerate().take(N_CHANNELS) {
             let (p, r) = (position_index(i), rate_index(i));
             let measured = (after[p] - before[p]) / interval - 0.5 * (before[r] + after[r]);
-            noise[i].update(measured, interval);
             // 1 - exp(-hT) without cancellation for small hT.
-            let blend = -(-gain[i] * interval).exp_m1();
+            let filter = -(-gain[i] * interval).exp_m1();
+            let blend = if self.noise_limit > 0.0 {
+                start_up_blend(filter, &from.noise[i])
+            } else {
+                filter
+            };
+            noise[i].update(measured, interval);
             // No vehicle has a kinematic disturbance of this size: the estimate stays
             // within it whatever the samples say (a noise burst, a wrong wiring).
             *d_hat = (*d_hat + blend * (measured - *d_hat)).clamp(-ESTIMATE_LIMIT, ESTIMATE_LIMIT);
@@ -337,6 +368,60 @@ mod tests {
             observer.consume(t, &noisy(t, &mut noise));
         }
         observer
+    }
+
+    #[test]
+    fn with_a_noise_limit_the_first_estimates_are_the_plain_mean() {
+        // White noise of 1 cm on every position at 5 ms, no disturbance: until the noise
+        // estimate has its products the estimate is the plain mean of the `d_meas`, which
+        // telescopes to the positions' change over the time since the first sample minus the
+        // rates' mean, exactly; with the full gain of those first samples it was the
+        // latest `d_meas`, whose noise is sqrt(2) sigma / T = 2.8 m/s.
+        use crate::physics::sensors::{GaussianNoise, SignalGroup};
+        let (step, sigma) = (5e-3, 1e-2);
+        let mut noise = GaussianNoise::new(3, SignalGroup::Position, sigma);
+        let mut noisy = |t: f64| {
+            let mut x = sample_at(t, 0.0);
+            for i in 0..4 {
+                x[position_index(i)] += noise.sample();
+            }
+            x
+        };
+        let first = noisy(0.0);
+        let mut observer =
+            DisturbanceObserver::new([1000.0; 4], 0.0, &first).with_noise_limit(0.05);
+        let mut unlimited = DisturbanceObserver::new([1000.0; 4], 0.0, &first);
+        let products = NOISE_START_PRODUCTS as usize;
+        for k in 1..=products + 2 {
+            let t = k as f64 * step;
+            let x = noisy(t);
+            observer.consume(t, &x);
+            unlimited.consume(t, &x);
+            for i in 0..4 {
+                let p = position_index(i);
+                // (The noise-free samples' own d_meas are 0: the trapezoid is exact there.)
+                let clean = sample_at(t, 0.0)[p] - sample_at(0.0, 0.0)[p];
+                let mean = (x[p] - first[p] - clean) / t;
+                let d_hat = observer.estimate()[i];
+                assert!((d_hat - mean).abs() < 1e-12, "{k} {i}: {d_hat} vs {mean}");
+            }
+        }
+        // After 18 samples the mean's noise is sqrt(2) sigma / (18 T), 0.16 m/s; the full gain
+        // keeps the latest sample's.
+        let spread = |o: &DisturbanceObserver| o.estimate().iter().map(|d| d * d).sum::<f64>();
+        assert!(spread(&observer) < 0.01 * spread(&unlimited));
+        // Then the limited gain, as long as it weighs the new sample more than the mean.
+        for k in products + 3..=400 {
+            observer.consume(k as f64 * step, &noisy(k as f64 * step));
+        }
+        let gain = observer.effective_gain()[0];
+        assert!(gain < 10.0, "{gain}");
+        let mean = 1.0 / (observer.latest.noise[0].known + 1.0);
+        let filter = -(-gain * step).exp_m1();
+        assert_eq!(
+            start_up_blend(filter, &observer.latest.noise[0]),
+            filter.max(mean)
+        );
     }
 
     #[test]

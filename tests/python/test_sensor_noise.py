@@ -66,7 +66,9 @@ def test_the_two_times_heavy_vehicle_keeps_its_height_under_noise(
 
 def test_without_noise_the_noise_limit_changes_nothing(dist_paths: dict[str, Path]) -> None:
     # The deterministic paper flight (1 ms, the rotor-level plant, through the onset at 6 s)
-    # with the limit on (default) and off: the estimate reads no noise, so not one bit moves.
+    # with the limit on (default) and off: the estimate reads no noise, so nothing moves
+    # beyond round-off (with a limit the first 18 estimates are the plain mean of d_meas,
+    # which at rest is the filter's to the last bits: measured 8.9e-16 N in one sample).
     point = _point("ndosmc", 1e-3, None, dist_paths)
     plant, controller, _ = _parameters(point)
     runs = []
@@ -83,4 +85,4 @@ def test_without_noise_the_noise_limit_changes_nothing(dist_paths: dict[str, Pat
             )
     with_limit, without = runs
     for column in with_limit.columns:
-        assert np.array_equal(with_limit[column], without[column]), column
+        assert np.max(np.abs(with_limit[column] - without[column])) <= 1e-12, column

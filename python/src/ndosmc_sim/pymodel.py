@@ -458,6 +458,8 @@ IDENTIFIED_GAIN_MARGIN = 1.25
 IDENTIFIED_LATENCY_MARGIN = 0.5
 IDENTIFIED_NOISE_SHARE = 0.25
 NOISE_LAG_MAX = 0.25
+#: observer.rs NOISE_START_PRODUCTS
+NOISE_START_PRODUCTS = 16.0
 
 
 def loop_bandwidth(
@@ -1249,6 +1251,13 @@ class NdoSmcModel:
         ]
         noise = start.noise.updated(measured, interval)
         blend = np.array([-math.expm1(-g * interval) for g in gains])
+        if limit > 0.0:
+            # observer.rs start_up_blend: the plain mean of d_meas until the noise is known
+            mean = 1.0 / (start.noise.known + 1.0)
+            if start.noise.known - 2.0 < NOISE_START_PRODUCTS:
+                blend = np.full(4, mean)
+            else:
+                blend = np.maximum(blend, mean)
         estimate = start.estimate + blend * (measured - start.estimate)
         # bounded against implausible samples (observer.rs ESTIMATE_LIMIT)
         estimate = np.clip(estimate, -ESTIMATE_LIMIT, ESTIMATE_LIMIT)
