@@ -107,6 +107,19 @@ pub const D_HAT_FAST_RATE_SPAN: f64 = 0.25;
 /// led within 3 % of its amplitude.
 pub const NOISE_LAG_MAX: f64 = 0.25;
 
+/// The share of the rotors' total thrust the tilt governor lets the vehicle hover with at
+/// its tilt ([`NdoSmc::tilt_cosine_min`]): a fifth is left for control. With a tenth the
+/// 2x-heavy vehicle (thrust to weight 1.25) flew the paper's pitch at 27 degrees, and after
+/// the onset its rotors sat at the top for 1.6 s while it sank 0.37 m (5 ms, 1 sample of
+/// latency); with a fifth it flies level and sinks 0.06 m. A vehicle with a thrust to weight
+/// of 2.5 (the envelope's nominal one) still flies the paper's 1 rad of pitch.
+pub const TILT_THRUST_SHARE: f64 = 0.8;
+
+/// The time constant (s) over which the tilt governor's mass decays from a peak of the
+/// mass estimate ([`NdoSmc::governor_mass_after`]): longer than the paper's mass wave
+/// (period 6.3 s), so the governed tilt stays put over it.
+pub const GOVERNOR_MASS_HOLD: f64 = 10.0;
+
 /// The loop-gain margin of the bandwidth rule ([`loop_bandwidth`]) for roll, pitch and yaw
 /// once the plant identification has named the latency and the law divides by the
 /// identified input gains: what is left is the gains' error (within -3.5..+2.6 % without
@@ -130,13 +143,13 @@ pub const IDENTIFIED_NOISE_SHARE: f64 = 0.25;
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
 /// Format version written first by [`NdoSmc::save`].
-const SERIAL_VERSION: f64 = 7.0;
+const SERIAL_VERSION: f64 = 8.0;
 
 /// Number of `f64`s the PID baseline's state takes in [`NdoSmc::save`].
 const PID_SERIALIZED_LEN: usize = 64;
 
 /// Number of `f64`s [`NdoSmc::save`] appends (fixed for a format version).
-pub const SERIALIZED_LEN: usize = 688 + PID_SERIALIZED_LEN;
+pub const SERIALIZED_LEN: usize = 689 + PID_SERIALIZED_LEN;
 
 /// Every parameter of the controller; per-channel arrays are ordered roll, pitch, yaw,
 /// altitude.
@@ -502,6 +515,8 @@ pub struct NdoSmc {
     /// ([`IDENTIFIED_GAIN_MARGIN`], [`IDENTIFIED_LATENCY_MARGIN`]; infinite before the first
     /// step).
     identified_bandwidth: f64,
+    /// The mass the tilt governor plans for ([`Self::governor_mass`]; kg).
+    governor_mass: f64,
     applied: AppliedHistory,
     /// The matched-disturbance estimate after the latest sample, and after the one before
     /// (the observer's anchor), per channel (rad/s2; m/s2); for roll, pitch and yaw per unit
@@ -553,6 +568,7 @@ impl NdoSmc {
             last_step: 0.0,
             bandwidth: f64::INFINITY,
             identified_bandwidth: f64::INFINITY,
+            governor_mass: config.airframe.m,
             applied: AppliedHistory::default(),
             matched: [0.0; 4],
             matched_before: [0.0; 4],
@@ -596,6 +612,7 @@ impl NdoSmc {
         self.last_step = 0.0;
         self.bandwidth = f64::INFINITY;
         self.identified_bandwidth = f64::INFINITY;
+        self.governor_mass = self.config.airframe.m;
         self.applied = AppliedHistory::default();
         self.matched = [0.0; 4];
         self.matched_before = [0.0; 4];
@@ -1077,6 +1094,7 @@ impl NdoSmc {
             }
         }
         self.held_u = applied;
+        self.governor_mass = self.governor_mass_after(h);
         if h.to_bits() != self.last_step.to_bits() {
             (self.bandwidth, self.identified_bandwidth) = self.bandwidths_at(h);
         }
@@ -1330,16 +1348,32 @@ impl NdoSmc {
     }
 
     /// The smallest `cos(phi) cos(theta)` at which the rotors can still hold the vehicle
-    /// up with a tenth of their thrust left for control: `m g/(0.9 T_max)`. The mass is the
-    /// nominal one corrected by the altitude channel's matched estimate (at hover its
-    /// residual is `g (1 - m/m_n)`). 0 without a thrust limit; at least 1 when even hover
-    /// is out of reach.
+    /// up with [`TILT_THRUST_SHARE`] of their thrust: `m g/(0.8 T_max)`. The mass is the
+    /// governor's ([`Self::governor_mass_after`]): the nominal one corrected by the altitude
+    /// channel's matched estimate (at hover its residual is `g (1 - m/m_n)`), held at its
+    /// recent peak. 0 without a thrust limit; at least 1 when even hover is out of reach.
     pub fn tilt_cosine_min(&self) -> f64 {
         let thrust_max = self.config.thrust_max;
         if !thrust_max.is_finite() {
             return 0.0;
         }
-        self.mass_estimate() * self.config.airframe.g / (0.9 * thrust_max)
+        self.governor_mass * self.config.airframe.g / (TILT_THRUST_SHARE * thrust_max)
+    }
+
+    /// The mass the tilt governor plans for after a step of `h`: the heaviest the vehicle's
+    /// mass estimate ([`Self::mass_estimate`]) has recently been, a peak that decays towards
+    /// the estimate over [`GOVERNOR_MASS_HOLD`]. Planned with the estimate itself, the
+    /// governed roll and pitch followed its wave (the paper's 7 % mass variation at 1 rad/s
+    /// moves the 2x-heavy vehicle's allowed tilt between 0 and 0.4 rad), and the steady error
+    /// of that vehicle doubled.
+    fn governor_mass_after(&self, h: f64) -> f64 {
+        let estimate = self.mass_estimate();
+        let held = estimate + (self.governor_mass - estimate) * (-h / GOVERNOR_MASS_HOLD).exp();
+        if held.is_finite() {
+            held.max(estimate)
+        } else {
+            estimate
+        }
     }
 
     /// The vehicle's mass as the altitude channel's matched estimate tells it: at hover
@@ -1705,6 +1739,7 @@ impl NdoSmc {
         w.values(&self.d_hat_fast_rate_before);
         w.values(&self.shaper.value);
         w.values(&self.shaper.rate);
+        w.value(self.governor_mass);
         let latency = &self.latency;
         w.values(&latency.measured);
         w.values(&latency.measured_power);
@@ -1807,6 +1842,10 @@ impl NdoSmc {
             value: r.array()?,
             rate: r.array()?,
         };
+        controller.governor_mass = r.value()?;
+        if !(controller.governor_mass.is_finite() && controller.governor_mass > 0.0) {
+            return Err(ControlError::CorruptState("governor mass"));
+        }
         let mut latency = LatencyIdentifier {
             measured: r.array()?,
             measured_power: r.array()?,
@@ -2149,6 +2188,37 @@ mod tests {
         off.initialize(0.0, &State::zeros()).unwrap();
         off.observer = c.observer;
         assert_eq!(off.observer_noise_lag(), [0.0; 4]);
+    }
+
+    #[test]
+    fn the_tilt_governor_plans_for_the_recent_peak_of_the_mass() {
+        // With a thrust limit the smallest tilt cosine is the governor's mass over
+        // TILT_THRUST_SHARE of the thrust; that mass jumps to a heavier estimate at once and
+        // decays from it at GOVERNOR_MASS_HOLD, never below the estimate.
+        let mut c = NdoSmc::new(ControllerConfig {
+            thrust_max: 4.0,
+            ..ControllerConfig::default()
+        })
+        .unwrap();
+        c.initialize(0.0, &State::zeros()).unwrap();
+        let (m, g) = (c.config().airframe.m, c.config().airframe.g);
+        assert_eq!(c.governor_mass, m);
+        // A residual of -g at hover reads twice the nominal mass.
+        c.matched[ALTITUDE] = -g;
+        assert!((c.mass_estimate() - 2.0 * m).abs() < 1e-15);
+        c.governor_mass = c.governor_mass_after(1e-3);
+        assert_eq!(c.governor_mass, c.mass_estimate());
+        let expected = 2.0 * m * g / (TILT_THRUST_SHARE * 4.0);
+        assert!((c.tilt_cosine_min() - expected).abs() < 1e-15);
+        // The estimate back at the nominal mass: after one hold time the governor's mass is
+        // e^-1 of the way from it to the peak.
+        c.matched[ALTITUDE] = 0.0;
+        let held = c.governor_mass_after(GOVERNOR_MASS_HOLD);
+        let decayed = m + m * (-1.0_f64).exp();
+        assert!((held - decayed).abs() < 1e-12, "{held} vs {decayed}");
+        // A heavier estimate than the held mass takes over.
+        c.matched[ALTITUDE] = -3.0 * g;
+        assert_eq!(c.governor_mass_after(1e-3), c.mass_estimate());
     }
 
     #[test]
