@@ -714,7 +714,12 @@ impl NdoSmc {
         filter_step(&self.matched_rate_before, &rate, gain, interval)
     }
 
-    /// The filtered rate of `d_hat` after the observer's latest update from `from`.
+    /// The filtered rate of `d_hat` after the observer's latest update from `from`; 0 for a
+    /// channel whose observer is still taking its start-up mean
+    /// ([`DisturbanceObserver::is_starting_up`]): the mean's settling is not the
+    /// disturbance's rate (with 1 cm of height noise at 1 ms the mean of the first 8 samples
+    /// read 3.8 m/s, and the feed-forward of its rate held the 2x-heavy vehicle's thrust at
+    /// its floor for 0.15 s).
     fn d_hat_rate_update(
         &self,
         from: &ObserverPoint,
@@ -727,7 +732,13 @@ impl NdoSmc {
             return *before;
         }
         let rate = std::array::from_fn(|i| (latest.estimate[i] - from.estimate[i]) / interval);
-        filter_step(before, &rate, gain, interval)
+        let mut filtered = filter_step(before, &rate, gain, interval);
+        for (i, r) in filtered.iter_mut().enumerate() {
+            if self.observer.is_starting_up(i) {
+                *r = 0.0;
+            }
+        }
+        filtered
     }
 
     /// The matched estimate after the interval from `from` to the new `sample` at `time`:
@@ -889,7 +900,10 @@ impl NdoSmc {
     /// steps at 5 ms, half mass, 3x inertia; 0.89 % with the altitude alone, bar 1 %).
     fn observer_noise_lag(&self) -> [f64; 4] {
         let mut lag = [0.0; 4];
-        if self.estimate_lead_time() <= 0.0 {
+        // Not while the observer takes its start-up mean: its rate is then the mean's
+        // settling, not the disturbance's (led over 0.2 s it put the 2x-heavy vehicle's
+        // height estimate 1.1 m/s off after 0.1 s at 1 ms, seed 3, and the vehicle fell 2 m).
+        if self.estimate_lead_time() <= 0.0 || self.observer.is_starting_up(ALTITUDE) {
             return lag;
         }
         let (h, h_eff) = (

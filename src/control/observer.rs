@@ -207,6 +207,19 @@ impl DisturbanceObserver {
         })
     }
 
+    /// Whether channel `i`'s next update still takes the plain mean of the start-up
+    /// ([`start_up_blend`]): with a noise limit, until the noise estimate has
+    /// [`NOISE_START_PRODUCTS`] products and while that mean weighs a new `d_meas` more than
+    /// the limited gain does (over the latest interval).
+    pub fn is_starting_up(&self, i: usize) -> bool {
+        if !(self.noise_limit > 0.0) {
+            return false;
+        }
+        let track = &self.latest.noise[i];
+        let filter = -(-self.effective_gain()[i] * track.interval).exp_m1();
+        track.known - 2.0 < NOISE_START_PRODUCTS || 1.0 / (track.known + 1.0) > filter
+    }
+
     /// The current estimate `d_hat`.
     pub fn estimate(&self) -> [f64; 4] {
         self.latest.estimate
@@ -397,6 +410,7 @@ mod tests {
             let x = noisy(t);
             observer.consume(t, &x);
             unlimited.consume(t, &x);
+            assert!(observer.is_starting_up(0) && !unlimited.is_starting_up(0));
             for i in 0..4 {
                 let p = position_index(i);
                 // (The noise-free samples' own d_meas are 0: the trapezoid is exact there.)
@@ -416,6 +430,7 @@ mod tests {
         }
         let gain = observer.effective_gain()[0];
         assert!(gain < 10.0, "{gain}");
+        assert!(!observer.is_starting_up(0));
         let mean = 1.0 / (observer.latest.noise[0].known + 1.0);
         let filter = -(-gain * step).exp_m1();
         assert_eq!(

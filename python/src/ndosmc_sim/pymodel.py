@@ -1067,7 +1067,22 @@ class NdoSmcModel:
             return before
         blend = np.array([-math.expm1(-g * interval) for g in gains])
         rate = (latest.estimate - start.estimate) / interval
-        return _filtered(before, blend, rate, RESIDUAL_LIMIT)
+        filtered = _filtered(before, blend, rate, RESIDUAL_LIMIT)
+        # 0 while the observer takes its start-up mean (its settling is not a rate)
+        for i in range(4):
+            if self._is_starting_up(i):
+                filtered[i] = 0.0
+        return filtered
+
+    def _is_starting_up(self, i: int) -> bool:
+        """observer.rs ``DisturbanceObserver::is_starting_up``."""
+        limit = self.cfg.noise_rate_limit
+        if not limit > 0.0:
+            return False
+        track = self.latest.noise
+        gain = _noise_limited(float(self.cfg.h[i]), limit, track.sigma()[i])
+        filter_blend = -math.expm1(-gain * track.interval)
+        return track.known - 2.0 < NOISE_START_PRODUCTS or 1.0 / (track.known + 1.0) > filter_blend
 
     def _latency_values(
         self, start: ObserverPoint, time: float, sample: np.ndarray
@@ -1142,7 +1157,7 @@ class NdoSmcModel:
         limit cuts its observer's gain, at most ``NOISE_LAG_MAX``, with ``estimate_lead``
         (zeros otherwise and for roll, pitch and yaw)."""
         lag = np.zeros(4)
-        if self._estimate_lead_time() <= 0.0:
+        if self._estimate_lead_time() <= 0.0 or self._is_starting_up(3):
             return lag
         h = float(self.cfg.h[3])
         sigma = self.latest.noise.sigma()[3]
