@@ -734,7 +734,7 @@ impl NdoSmc {
         let rate = std::array::from_fn(|i| (latest.estimate[i] - from.estimate[i]) / interval);
         let mut filtered = filter_step(before, &rate, gain, interval);
         for (i, r) in filtered.iter_mut().enumerate() {
-            if self.observer.is_starting_up(i) {
+            if self.observer.takes_start_up_mean(from, interval, i) {
                 *r = 0.0;
             }
         }
@@ -1371,7 +1371,9 @@ impl NdoSmc {
         if !thrust_max.is_finite() {
             return 0.0;
         }
-        self.governor_mass * self.config.airframe.g / (TILT_THRUST_SHARE * thrust_max)
+        // (With feedthrough timing the estimate can be a sample newer than the held mass.)
+        let mass = self.governor_mass.max(self.mass_estimate());
+        mass * self.config.airframe.g / (TILT_THRUST_SHARE * thrust_max)
     }
 
     /// The mass the tilt governor plans for after a step of `h`: the heaviest the vehicle's
@@ -2220,7 +2222,9 @@ mod tests {
         // A residual of -g at hover reads twice the nominal mass.
         c.matched[ALTITUDE] = -g;
         assert!((c.mass_estimate() - 2.0 * m).abs() < 1e-15);
-        c.governor_mass = c.governor_mass_after(1e-3);
+        // A step takes the heavier estimate in at once.
+        let t = c.time();
+        c.advance(t, 1e-3, [0.0, 0.0, 0.0, 1.0]).unwrap();
         assert_eq!(c.governor_mass, c.mass_estimate());
         let expected = 2.0 * m * g / (TILT_THRUST_SHARE * 4.0);
         assert!((c.tilt_cosine_min() - expected).abs() < 1e-15);

@@ -27,7 +27,9 @@
 //! positive product and a single jump (the paper's onset) a product of about zero, so neither
 //! reads as noise. `sigma^2 = -T^2*D_k*D_(k-1)/4` is averaged over [`NOISE_WINDOW`]; with a
 //! noise limit `L` (rad/s; m/s) the gain is `min(h, L/sigma)`, which keeps the estimate's
-//! noise at about `L` and leaves a noise-free loop (`sigma = 0`) as it is.
+//! noise at about `L` and leaves a noise-free loop's gain (`sigma = 0`) as it is. With a
+//! limit the first estimates are the plain mean of the `d_meas` ([`start_up_blend`]), which
+//! at rest is the filter's to round-off.
 
 use crate::physics::quadrotor::as_array;
 use crate::physics::{N_CHANNELS, State, position_index, rate_index};
@@ -212,11 +214,18 @@ impl DisturbanceObserver {
     /// [`NOISE_START_PRODUCTS`] products and while that mean weighs a new `d_meas` more than
     /// the limited gain does (over the latest interval).
     pub fn is_starting_up(&self, i: usize) -> bool {
-        if !(self.noise_limit > 0.0) {
+        let interval = self.latest.noise[i].interval;
+        self.takes_start_up_mean(&self.latest, interval, i)
+    }
+
+    /// Whether the update from `point` over `interval` takes channel `i`'s plain start-up
+    /// mean rather than the limited gain's weight ([`start_up_blend`]).
+    pub fn takes_start_up_mean(&self, point: &ObserverPoint, interval: f64, i: usize) -> bool {
+        if self.noise_limit.is_nan() || self.noise_limit <= 0.0 {
             return false;
         }
-        let track = &self.latest.noise[i];
-        let filter = -(-self.effective_gain()[i] * track.interval).exp_m1();
+        let track = &point.noise[i];
+        let filter = -(-self.gains_after(point)[i] * interval).exp_m1();
         track.known - 2.0 < NOISE_START_PRODUCTS || 1.0 / (track.known + 1.0) > filter
     }
 
@@ -431,12 +440,16 @@ mod tests {
         let gain = observer.effective_gain()[0];
         assert!(gain < 10.0, "{gain}");
         assert!(!observer.is_starting_up(0));
-        let mean = 1.0 / (observer.latest.noise[0].known + 1.0);
-        let filter = -(-gain * step).exp_m1();
-        assert_eq!(
-            start_up_blend(filter, &observer.latest.noise[0]),
-            filter.max(mean)
-        );
+        // The next update moves the estimate by the limited gain's weight.
+        let before = observer.latest;
+        let t = 401.0 * step;
+        let x = noisy(t);
+        observer.consume(t, &x);
+        let (p, r) = (position_index(0), rate_index(0));
+        let measured = (x[p] - before.sample[p]) / step - 0.5 * (x[r] + before.sample[r]);
+        let weight = -(-gain * step).exp_m1();
+        let expected = before.estimate[0] + weight * (measured - before.estimate[0]);
+        assert!((observer.estimate()[0] - expected).abs() < 1e-12);
     }
 
     #[test]

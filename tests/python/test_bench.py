@@ -145,7 +145,8 @@ PORT_CASES: dict[str, tuple[dict[str, Any], dict[str, Any], str]] = {
     "noise limit binding": ({}, {"noise_rate_limit": 1e-9}, "gauss-seidel"),
     # A wave on the height's kinematic disturbance at 3000 rad/s alternates its samples at
     # 1 ms, which the observer reads as height noise: the altitude's estimate is led by the
-    # lag the limit adds (NOISE_LAG_MAX binds with the tighter limit).
+    # lag the limit adds (NOISE_LAG_MAX binds with the tighter limit from 0.4 s on: 591 of
+    # the 600 outputs of that case's 0.6 s are led over the cap).
     "noise limit binding on the height, led": (
         {"dist_omega": 3000.0},
         {"noise_rate_limit": 1e-2},
@@ -186,6 +187,9 @@ PORT_BASELINE: dict[str, dict[str, Any]] = {
     "max_step": {"reference_shaper": False, "latency_margin": 0.0},
 }
 PORT_STOP = 0.3
+#: Cases that run longer than PORT_STOP: the capped lead binds only once the observer's
+#: start-up mean has given way to the limited gain (from 0.4 s there).
+PORT_STOP_OF = {"noise limit binding on the height, lead capped": 0.6}
 PORT_STEP = {
     "max_step": 1e-2,
     "latency margin 0.5, 10 ms step": 1e-2,
@@ -233,11 +237,12 @@ def test_numpy_port_reproduces_the_fmus(
     plant = BASE_PLANT | plant_extra
     controller = _enum_values(port_metadata, controller)
     step = PORT_STEP.get(name, 1e-3)
-    times, steps = _time_grid(0.0, PORT_STOP, step, accumulate=False)
+    stop = PORT_STOP_OF.get(name, PORT_STOP)
+    times, steps = _time_grid(0.0, stop, step, accumulate=False)
     ported = pymodel.simulate(times, steps, port_metadata, plant, controller, order=order)
     fmus = master.run(
         step=step,
-        stop=PORT_STOP,
+        stop=stop,
         record=list(pymodel.SIM_COLUMNS),
         plant_params=plant,
         controller_params=controller,
@@ -261,7 +266,8 @@ def test_numpy_port_reproduces_the_fmus(
             )
         else:
             base = fmu_base[(order, step)]
-        moved = max(float(np.max(np.abs(fmus[c] - base[c]))) for c in fmus.columns)
+        n = min(len(base[fmus.columns[0]]), len(fmus[fmus.columns[0]]))
+        moved = max(float(np.max(np.abs(fmus[c][:n] - base[c][:n]))) for c in fmus.columns)
         assert moved > 10 * PORT_TOLERANCE, (name, moved)
 
 

@@ -1068,20 +1068,24 @@ class NdoSmcModel:
         blend = np.array([-math.expm1(-g * interval) for g in gains])
         rate = (latest.estimate - start.estimate) / interval
         filtered = _filtered(before, blend, rate, RESIDUAL_LIMIT)
-        # 0 while the observer takes its start-up mean (its settling is not a rate)
+        # 0 where that update took the start-up mean (its settling is not a rate)
         for i in range(4):
-            if self._is_starting_up(i):
+            if self._takes_start_up_mean(start, interval, i):
                 filtered[i] = 0.0
         return filtered
 
     def _is_starting_up(self, i: int) -> bool:
         """observer.rs ``DisturbanceObserver::is_starting_up``."""
+        return self._takes_start_up_mean(self.latest, self.latest.noise.interval, i)
+
+    def _takes_start_up_mean(self, point: ObserverPoint, interval: float, i: int) -> bool:
+        """observer.rs ``DisturbanceObserver::takes_start_up_mean``."""
         limit = self.cfg.noise_rate_limit
         if not limit > 0.0:
             return False
-        track = self.latest.noise
+        track = point.noise
         gain = _noise_limited(float(self.cfg.h[i]), limit, track.sigma()[i])
-        filter_blend = -math.expm1(-gain * track.interval)
+        filter_blend = -math.expm1(-gain * interval)
         return track.known - 2.0 < NOISE_START_PRODUCTS or 1.0 / (track.known + 1.0) > filter_blend
 
     def _latency_values(
