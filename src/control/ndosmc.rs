@@ -695,10 +695,13 @@ impl NdoSmc {
         }
         self.observer.consume(self.time, &measured);
         if let (Some(from), Some(gains)) = (&from, &gains) {
-            self.d_hat_rate = self.d_hat_rate_update(from, gains, &self.d_hat_rate_before);
+            let interval = self.observer.latest.time - from.time;
+            let mean =
+                std::array::from_fn(|i| self.observer.takes_start_up_mean(from, interval, i));
+            self.d_hat_rate = self.d_hat_rate_update(from, gains, &self.d_hat_rate_before, &mean);
             let fast = self.d_hat_fast_gains(from.time, gains);
             self.d_hat_fast_rate =
-                self.d_hat_rate_update(from, &fast, &self.d_hat_fast_rate_before);
+                self.d_hat_rate_update(from, &fast, &self.d_hat_fast_rate_before, &mean);
         }
         Ok(())
     }
@@ -715,8 +718,8 @@ impl NdoSmc {
     }
 
     /// The filtered rate of `d_hat` after the observer's latest update from `from`; 0 for a
-    /// channel whose observer is still taking its start-up mean
-    /// ([`DisturbanceObserver::is_starting_up`]): the mean's settling is not the
+    /// channel where that update took the start-up mean (`took_mean`,
+    /// [`DisturbanceObserver::takes_start_up_mean`]): the mean's settling is not the
     /// disturbance's rate (with 1 cm of height noise at 1 ms the mean of the first 8 samples
     /// read 3.8 m/s, and the feed-forward of its rate held the 2x-heavy vehicle's thrust at
     /// its floor for 0.15 s).
@@ -725,6 +728,7 @@ impl NdoSmc {
         from: &ObserverPoint,
         gain: &[f64; 4],
         before: &[f64; 4],
+        took_mean: &[bool; 4],
     ) -> [f64; 4] {
         let latest = &self.observer.latest;
         let interval = latest.time - from.time;
@@ -733,8 +737,8 @@ impl NdoSmc {
         }
         let rate = std::array::from_fn(|i| (latest.estimate[i] - from.estimate[i]) / interval);
         let mut filtered = filter_step(before, &rate, gain, interval);
-        for (i, r) in filtered.iter_mut().enumerate() {
-            if self.observer.takes_start_up_mean(from, interval, i) {
+        for (r, &mean) in filtered.iter_mut().zip(took_mean) {
+            if mean {
                 *r = 0.0;
             }
         }

@@ -135,12 +135,17 @@ pub const NOISE_START_PRODUCTS: f64 = 16.0;
 /// with the number of samples, not its root; a disturbance present from the start is its
 /// mean at once, as a filter started from 0 is not.
 pub fn start_up_blend(filter: f64, track: &NoiseTrack) -> f64 {
-    let mean = 1.0 / (track.known + 1.0);
-    if track.known - 2.0 < NOISE_START_PRODUCTS {
-        mean
+    if takes_the_mean(filter, track) {
+        1.0 / (track.known + 1.0)
     } else {
-        filter.max(mean)
+        filter
     }
+}
+
+/// Whether [`start_up_blend`] takes the plain mean after `track`: before
+/// [`NOISE_START_PRODUCTS`] products, or while the mean weighs more than `filter`.
+fn takes_the_mean(filter: f64, track: &NoiseTrack) -> bool {
+    track.known - 2.0 < NOISE_START_PRODUCTS || 1.0 / (track.known + 1.0) > filter
 }
 
 /// One consumed sample and the estimate after it.
@@ -225,8 +230,8 @@ impl DisturbanceObserver {
             return false;
         }
         let track = &point.noise[i];
-        let filter = -(-self.gains_after(point)[i] * interval).exp_m1();
-        track.known - 2.0 < NOISE_START_PRODUCTS || 1.0 / (track.known + 1.0) > filter
+        let gain = noise_limited_gain(self.gain[i], self.noise_limit, track.sigma());
+        takes_the_mean(-(-gain * interval).exp_m1(), track)
     }
 
     /// The current estimate `d_hat`.

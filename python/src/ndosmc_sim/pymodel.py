@@ -927,9 +927,13 @@ class NdoSmcModel:
                 self.time, measured, self.latest.estimate, self.latest.noise
             )
         if start is not None:
-            self.d_hat_rate = self._d_hat_rate_update(start, gains, 1.0, self.d_hat_rate_before)
+            interval = self.latest.time - start.time
+            mean = [self._takes_start_up_mean(start, interval, i) for i in range(4)]
+            self.d_hat_rate = self._d_hat_rate_update(
+                start, gains, 1.0, self.d_hat_rate_before, mean
+            )
             self.d_hat_fast_rate = self._d_hat_rate_update(
-                start, gains, D_HAT_FAST_RATE_FACTOR, self.d_hat_fast_rate_before
+                start, gains, D_HAT_FAST_RATE_FACTOR, self.d_hat_fast_rate_before, mean
             )
 
     def _identified_weights(self, noise: NoiseTrack) -> list[float]:
@@ -1054,10 +1058,16 @@ class NdoSmcModel:
         return _filtered(self.matched_rate_before, blend, rate, RESIDUAL_LIMIT)
 
     def _d_hat_rate_update(
-        self, start: ObserverPoint, gains: list[float], factor: float, before: np.ndarray
+        self,
+        start: ObserverPoint,
+        gains: list[float],
+        factor: float,
+        before: np.ndarray,
+        took_mean: list[bool],
     ) -> np.ndarray:
         """The rate of ``d_hat`` after the observer's update from ``start``, filtered with the
-        matched observer's ``gains`` times ``factor`` from ``before``."""
+        matched observer's ``gains`` times ``factor`` from ``before``; 0 where that update took
+        the start-up mean (``took_mean``)."""
         latest = self.latest
         interval = latest.time - start.time
         if factor != 1.0:  # NdoSmc::d_hat_fast_gains
@@ -1070,7 +1080,7 @@ class NdoSmcModel:
         filtered = _filtered(before, blend, rate, RESIDUAL_LIMIT)
         # 0 where that update took the start-up mean (its settling is not a rate)
         for i in range(4):
-            if self._takes_start_up_mean(start, interval, i):
+            if took_mean[i]:
                 filtered[i] = 0.0
         return filtered
 
@@ -1270,13 +1280,10 @@ class NdoSmcModel:
         ]
         noise = start.noise.updated(measured, interval)
         blend = np.array([-math.expm1(-g * interval) for g in gains])
-        if limit > 0.0:
-            # observer.rs start_up_blend: the plain mean of d_meas until the noise is known
-            mean = 1.0 / (start.noise.known + 1.0)
-            if start.noise.known - 2.0 < NOISE_START_PRODUCTS:
-                blend = np.full(4, mean)
-            else:
-                blend = np.maximum(blend, mean)
+        # observer.rs start_up_blend: the plain mean of d_meas until the noise is known
+        for i in range(4):
+            if self._takes_start_up_mean(start, interval, i):
+                blend[i] = 1.0 / (start.noise.known + 1.0)
         estimate = start.estimate + blend * (measured - start.estimate)
         # bounded against implausible samples (observer.rs ESTIMATE_LIMIT)
         estimate = np.clip(estimate, -ESTIMATE_LIMIT, ESTIMATE_LIMIT)
