@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{22b9ca56-503d-f4a2-7c6c-bb125f0c7d0a}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NdoSmcController" guid="{cb6ea497-8307-8722-dc1e-87a4cb430392}" description="Nonlinear disturbance observer based sliding mode controller of a quadrotor&apos;s attitude and altitude: nominal-model SMC, gain-scheduled SMC tracking the nominal model, and the disturbance observer (Maqsood and Qu)" author="The ndosmc developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="ndosmc build.rs" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NdoSmcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -382,7 +382,7 @@
       <Real unit="rad/s" min="1e-12" start="4.0"/>
     </ScalarVariable>
     <ScalarVariable name="shaper_frequency4" valueReference="84" description="Shaper speed w: the shaped reference settles critically damped at 2w (altitude)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="1e-12" start="1.7"/>
+      <Real unit="rad/s" min="1e-12" start="2.75"/>
     </ScalarVariable>
     <ScalarVariable name="shaper_rate_max1" valueReference="85" description="Largest rate of the shaped reference (roll)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1e-12" start="3.0"/>

@@ -29,7 +29,7 @@ pub mod smc;
 
 pub use cascade::{CASCADE_SERIALIZED_LEN, CascadeCommand, CascadeConfig, CascadePid};
 pub use modes::{Mode, SwitchingLaw};
-pub use ndosmc::{ControlOutput, ControllerConfig, NdoSmc, SERIALIZED_LEN};
+pub use ndosmc::{ControlOutput, ControllerConfig, NdoSmc, RotorAuthority, SERIALIZED_LEN};
 pub use nominal::NominalModel;
 pub use observer::DisturbanceObserver;
 pub use reference::{Reference, ReferenceSample, paper_reference};

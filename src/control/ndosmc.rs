@@ -39,8 +39,8 @@ use super::reference::{Reference, ReferenceSample};
 use super::serial::{Reader, Writer};
 use super::shaper::{Shaper, ShaperLimits};
 use super::smc::{
-    GainSchedule, TrackingGains, UNKNOWN_GAIN_MARGIN, UncertaintyBounds, checked_input_gain,
-    loop_bandwidth, reaching_term,
+    GainSchedule, TrackingGains, UNKNOWN_GAIN_MARGIN, UncertaintyBounds, braking_surface,
+    checked_input_gain, loop_bandwidth, reaching_term,
 };
 use crate::fmi::spec::FmiEnumeration;
 use crate::physics::quadrotor::{as_array, from_array};
@@ -120,6 +120,25 @@ pub const TILT_THRUST_SHARE: f64 = 0.8;
 /// (period 6.3 s), so the governed tilt stays put over it.
 pub const GOVERNOR_MASS_HOLD: f64 = 10.0;
 
+/// The share of the rotors' thrust a climb may be planned with (the reference shaper's climb
+/// limit, [`NdoSmc::heaviest_flyable_mass`]): the allocation keeps roll and pitch whole by
+/// moving the collective thrust, so the climb needs no more in reserve than the height's own
+/// feedback.
+pub const CLIMB_THRUST_SHARE: f64 = 0.95;
+
+/// The share of the thrust margin ([`CLIMB_THRUST_SHARE`] of the thrust less the weight) the
+/// shaped climb's acceleration takes; the rest is the height's feedback's.
+pub const CLIMB_MARGIN_SHARE: f64 = 0.9;
+
+/// How far (m) the vehicle may fall behind the nominal model before the height's shaped
+/// reference stops ([`NdoSmc::altitude_follow_factor`]); well above the tracking lag of a
+/// vehicle that keeps up (a few centimetres at a 10 ms step with two samples of latency).
+pub const REFERENCE_LAG_BAND: f64 = 0.25;
+
+/// The least share of its rate limit the height's reference keeps while the vehicle is
+/// behind, so that it never stops dead.
+pub const REFERENCE_RATE_FLOOR: f64 = 0.05;
+
 /// The loop-gain margin of the bandwidth rule ([`loop_bandwidth`]) for roll, pitch and yaw
 /// once the plant identification has named the latency and the law divides by the
 /// identified input gains: what is left is the gains' error (within -3.5..+2.6 % without
@@ -142,14 +161,38 @@ pub const IDENTIFIED_NOISE_SHARE: f64 = 0.25;
 /// Relative tolerance when a requested time is matched with the controller's time.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
+/// The share of the rotors' acceleration authority the actual-system surface plans its
+/// braking with ([`NdoSmc::braking_authority`], [`super::smc::braking_surface`]): the rest is
+/// left for the nominal model's own demand, the other channels and the error of the
+/// estimate it is computed from.
+pub const BRAKING_SHARE: f64 = 0.7;
+
+/// The least braking acceleration the surface plans with, as a share of `g`: a vehicle
+/// whose estimate leaves no margin still returns, slowly.
+pub const BRAKING_FLOOR: f64 = 0.05;
+
+/// What the rotors can give, for the braking authority of the actual-system surface: the
+/// FMU's actuator stage sets it with rotor-level actuation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RotorAuthority {
+    /// Least and largest thrust of one rotor (N).
+    pub rotor_thrust: [f64; 2],
+    /// The least collective thrust in flight as a share of the estimated weight (the
+    /// actuator stage's `thrust_floor`).
+    pub thrust_floor: f64,
+    /// Per body axis (roll, pitch, yaw), the largest moment (N.m) per newton of thrust that
+    /// every rotor may move from a shared thrust: the mixer's geometry.
+    pub moment_per_margin: [f64; 3],
+}
+
 /// Format version written first by [`NdoSmc::save`].
-const SERIAL_VERSION: f64 = 8.0;
+const SERIAL_VERSION: f64 = 9.0;
 
 /// Number of `f64`s the PID baseline's state takes in [`NdoSmc::save`].
 const PID_SERIALIZED_LEN: usize = 64;
 
 /// Number of `f64`s [`NdoSmc::save`] appends (fixed for a format version).
-pub const SERIALIZED_LEN: usize = 689 + PID_SERIALIZED_LEN;
+pub const SERIALIZED_LEN: usize = 697 + PID_SERIALIZED_LEN;
 
 /// Every parameter of the controller; per-channel arrays are ordered roll, pitch, yaw,
 /// altitude.
@@ -237,6 +280,10 @@ pub struct ControllerConfig {
     /// estimate by its filtered rate over its filter's lag plus that age (docs/CONTROLLER.md,
     /// "Plant identification and estimate lead").
     pub estimate_lead: bool,
+    /// What the rotors can give (the FMU sets it with rotor-level actuation): the
+    /// actual-system surface then brakes a large error within that authority
+    /// ([`NdoSmc::braking_authority`]); `None`, the paper's linear surface.
+    pub rotor_authority: Option<RotorAuthority>,
 }
 
 impl Default for ControllerConfig {
@@ -271,7 +318,7 @@ impl Default for ControllerConfig {
             matched_gain: 20.0,
             reference_shaper: true,
             shaper: ShaperLimits {
-                frequency: [4.0, 4.0, 4.0, 1.7],
+                frequency: [4.0, 4.0, 4.0, 2.75],
                 rate_max: [3.0, 3.0, 3.0, 2.0],
                 accel_max: [30.0, 30.0, 30.0, 5.0],
             },
@@ -280,6 +327,7 @@ impl Default for ControllerConfig {
             collective_lead: false,
             plant_identification: true,
             estimate_lead: true,
+            rotor_authority: None,
         }
     }
 }
@@ -517,6 +565,9 @@ pub struct NdoSmc {
     identified_bandwidth: f64,
     /// The mass the tilt governor plans for ([`Self::governor_mass`]; kg).
     governor_mass: f64,
+    /// What the mass estimate may still miss, which the climb is planned with
+    /// ([`Self::climb_mass`]; kg).
+    climb_mass_doubt: f64,
     applied: AppliedHistory,
     /// The matched-disturbance estimate after the latest sample, and after the one before
     /// (the observer's anchor), per channel (rad/s2; m/s2); for roll, pitch and yaw per unit
@@ -569,6 +620,7 @@ impl NdoSmc {
             bandwidth: f64::INFINITY,
             identified_bandwidth: f64::INFINITY,
             governor_mass: config.airframe.m,
+            climb_mass_doubt: 0.0,
             applied: AppliedHistory::default(),
             matched: [0.0; 4],
             matched_before: [0.0; 4],
@@ -613,6 +665,7 @@ impl NdoSmc {
         self.bandwidth = f64::INFINITY;
         self.identified_bandwidth = f64::INFINITY;
         self.governor_mass = self.config.airframe.m;
+        self.climb_mass_doubt = self.heaviest_flyable_mass() - self.config.airframe.m;
         self.applied = AppliedHistory::default();
         self.matched = [0.0; 4];
         self.matched_before = [0.0; 4];
@@ -1113,6 +1166,7 @@ impl NdoSmc {
         }
         self.held_u = applied;
         self.governor_mass = self.governor_mass_after(h);
+        self.climb_mass_doubt = self.climb_mass_doubt_after(h);
         if h.to_bits() != self.last_step.to_bits() {
             (self.bandwidth, self.identified_bandwidth) = self.bandwidths_at(h);
         }
@@ -1344,15 +1398,20 @@ impl NdoSmc {
         };
         if self.config.reference_shaper {
             let target = self.within_tilt_limit(raw.at(self.time));
-            let limits = self.config.shaper;
+            let mut limits = self.config.shaper;
             let mut rise = limits.accel_max;
             if self.config.thrust_max.is_finite() {
-                // Climb with at most half of the acceleration margin the rotors leave at
-                // level hover (a tenth kept for control); a climb is stopped by gravity,
-                // within the shaper's own limit (`Shaper::sample_with_rise_limit`).
+                // Climb with CLIMB_MARGIN_SHARE of the acceleration margin the rotors leave at
+                // level hover with CLIMB_THRUST_SHARE of their thrust, for the mass the climb
+                // is planned for; a climb is stopped by gravity, within the shaper's own limit
+                // (`Shaper::sample_with_rise_limit`).
                 let a = &self.config.airframe;
-                let margin = 0.9 * self.config.thrust_max / self.mass_estimate() - a.g;
-                rise[ALTITUDE] = rise[ALTITUDE].min((0.5 * margin).max(0.1));
+                let margin = CLIMB_THRUST_SHARE * self.config.thrust_max / self.climb_mass() - a.g;
+                rise[ALTITUDE] = rise[ALTITUDE].min((CLIMB_MARGIN_SHARE * margin).max(0.1));
+                // The height's reference waits for a vehicle that falls behind it.
+                let follow = self.altitude_follow_factor();
+                limits.rate_max[ALTITUDE] *= follow.max(REFERENCE_RATE_FLOOR);
+                rise[ALTITUDE] *= follow;
             }
             Reference::External {
                 time: self.time,
@@ -1363,6 +1422,40 @@ impl NdoSmc {
         } else {
             raw
         }
+    }
+
+    /// Per channel, the acceleration of the rate state (upwards, downwards) the
+    /// actual-system surface may plan its braking with: [`BRAKING_SHARE`] of what the rotors
+    /// give, at least [`BRAKING_FLOOR`] g; infinite without [`ControllerConfig::rotor_authority`].
+    /// `gain` is the law's input gain at the measured state, `ratio` the identified
+    /// input-gain ratios.
+    ///
+    /// Roll, pitch and yaw: the moment every rotor's margin from the hover thrust of the
+    /// estimated mass allows, through the identified gain (an inertia 3x the nominal one
+    /// has a third of the authority). Altitude: up, `0.9 T_max` (a tenth kept, as the climb
+    /// limit) over the estimated mass less `g`; down, `g` less the thrust floor's share.
+    pub fn braking_authority(&self, gain: &[f64; 4], ratio: &[f64; 4]) -> [[f64; 2]; 4] {
+        let Some(rotors) = self.config.rotor_authority else {
+            return [[f64::INFINITY; 2]; 4];
+        };
+        let a = &self.config.airframe;
+        let least = BRAKING_FLOOR * a.g;
+        let share = |accel: f64| (BRAKING_SHARE * accel).max(least);
+        let mass = self.mass_estimate();
+        let [f_min, f_max] = rotors.rotor_thrust;
+        // The projection of the thrust on the vertical (gain = cos(phi) cos(theta)/m_n).
+        let tilt = (gain[ALTITUDE] * a.m).clamp(0.25, 1.0);
+        let hover = (mass * a.g / tilt / 4.0).clamp(f_min, f_max);
+        let margin = (hover - f_min).min(f_max - hover).max(0.0);
+        let mut authority = [[0.0; 2]; 4];
+        for (i, item) in authority.iter_mut().enumerate().take(ALTITUDE) {
+            let accel = share(gain[i] * ratio[i] * margin * rotors.moment_per_margin[i] / a.l);
+            *item = [accel, accel];
+        }
+        let up = 0.9 * self.config.thrust_max * tilt / mass - a.g;
+        let down = a.g - rotors.thrust_floor * self.weight_estimate() * tilt / mass;
+        authority[ALTITUDE] = [share(up), share(down)];
+        authority
     }
 
     /// The smallest `cos(phi) cos(theta)` at which the rotors can still hold the vehicle
@@ -1393,6 +1486,63 @@ impl NdoSmc {
             held.max(estimate)
         } else {
             estimate
+        }
+    }
+
+    /// The heaviest vehicle the rotors could climb with: [`CLIMB_THRUST_SHARE`] of their
+    /// thrust over `g` (the nominal mass without a thrust limit).
+    fn heaviest_flyable_mass(&self) -> f64 {
+        let a = &self.config.airframe;
+        let heaviest = CLIMB_THRUST_SHARE * self.config.thrust_max / a.g;
+        if heaviest.is_finite() {
+            heaviest.max(a.m)
+        } else {
+            a.m
+        }
+    }
+
+    /// How far (1 to 0) the height's shaped reference may move on: 1 while the vehicle keeps
+    /// up with the nominal model, falling to 0 as it falls [`REFERENCE_LAG_BAND`] behind it
+    /// in the direction the reference moves (below it in a climb). The law cannot make a
+    /// vehicle at its thrust limit catch up, so a reference that moves on regardless only
+    /// leaves it further behind, at that limit.
+    fn altitude_follow_factor(&self) -> f64 {
+        let p = position_index(ALTITUDE);
+        let direction = self.shaper.rate[ALTITUDE].signum();
+        let behind = (self.nominal.state[p] - self.measurement[p]) * direction;
+        if behind.is_finite() {
+            (1.0 - behind.max(0.0) / REFERENCE_LAG_BAND).clamp(0.0, 1.0)
+        } else {
+            1.0
+        }
+    }
+
+    /// The mass the climb is planned for: the mass estimate plus what it may still miss
+    /// ([`Self::climb_mass_doubt_after`]).
+    fn climb_mass(&self) -> f64 {
+        self.mass_estimate() + self.climb_mass_doubt
+    }
+
+    /// What the mass estimate may still miss after a step of `h`: at the start the heaviest
+    /// vehicle the rotors could climb with less the nominal mass the estimate starts from,
+    /// decaying at the altitude's matched-filter gain, at which the estimate's own error
+    /// does. Planned with the estimate itself, a 2x-heavy vehicle at 10 ms (a filter gain of
+    /// 5 1/s) was asked to climb at the nominal vehicle's rate for its first half second,
+    /// fell 0.33 m behind and overshot its 2 m set-point by 3.3 cm catching up; planned for a
+    /// mass relaxing towards the estimate (rather than the estimate plus a doubt), the plan
+    /// fell below the true mass while the estimate was still rising, and under noise the
+    /// shaped climb ran 0.6 m ahead of the vehicle.
+    fn climb_mass_doubt_after(&self, h: f64) -> f64 {
+        let gain = self.filter_gains(&self.observer.latest.noise)[ALTITUDE];
+        if gain.is_nan() || gain <= 0.0 {
+            // (No matched estimate: nothing converges, nothing to plan for.)
+            return 0.0;
+        }
+        let doubt = self.climb_mass_doubt * (-gain * h).exp();
+        if doubt.is_finite() {
+            doubt.max(0.0)
+        } else {
+            0.0
         }
     }
 
@@ -1650,15 +1800,29 @@ impl NdoSmc {
             self.matched_in_law(thrust, altitude_lead),
             self.d_hat_rate(),
         );
+        // The traditional SMC keeps the paper's line (Remark 3's steady error `d/c`, the
+        // baseline): its error is the steady one, not a transient to brake.
+        let authority = match target {
+            Target::Nominal(_) => self.braking_authority(&gain, &ratio),
+            Target::Reference(_) => [[f64::INFINITY; 2]; 4],
+        };
         for i in 0..N_CHANNELS {
             let (p, r) = (position_index(i), rate_index(i));
             // The surface slope within its share of the crossover.
             let c = config.c[i].min(loops.surface_slope[i]);
             let rate_error = x[r] + d_hat[i] - rate[i];
-            delta[i] = c * (x[p] - position[i]) + rate_error;
+            let error = x[p] - position[i];
+            // Returning from above (error > 0) is braked by the upward authority.
+            let braking = if error > 0.0 {
+                authority[i][0]
+            } else {
+                authority[i][1]
+            };
+            let (surface, slope) = braking_surface(c, braking, error);
+            delta[i] = surface + rate_error;
             // d_hat' feeds forward the acceleration a changing kinematic disturbance asks
             // for (without it delta settles at d'/lambda).
-            equivalent[i] = accel[i] - drift[i] - c * rate_error - matched[i] - d_rate[i];
+            equivalent[i] = accel[i] - drift[i] - slope * rate_error - matched[i] - d_rate[i];
         }
         let disturbance_term: [f64; 4] = std::array::from_fn(|i| match config.mode {
             Mode::Ndosmc => (config.c[i] + config.h[i]) * config.bounds.observer_error[i],
@@ -1760,6 +1924,7 @@ impl NdoSmc {
         w.values(&self.shaper.value);
         w.values(&self.shaper.rate);
         w.value(self.governor_mass);
+        w.value(self.climb_mass_doubt);
         let latency = &self.latency;
         w.values(&latency.measured);
         w.values(&latency.measured_power);
@@ -1866,6 +2031,11 @@ impl NdoSmc {
         if !(controller.governor_mass.is_finite() && controller.governor_mass > 0.0) {
             return Err(ControlError::CorruptState("governor mass"));
         }
+        controller.climb_mass_doubt = r.value()?;
+        if !(controller.climb_mass_doubt.is_finite() && controller.climb_mass_doubt >= 0.0) {
+            return Err(ControlError::CorruptState("climb mass doubt"));
+        }
+
         let mut latency = LatencyIdentifier {
             measured: r.array()?,
             measured_power: r.array()?,
@@ -1958,6 +2128,15 @@ fn write_config(w: &mut Writer<'_>, c: &ControllerConfig) {
     w.flag(c.collective_lead);
     w.flag(c.plant_identification);
     w.flag(c.estimate_lead);
+    w.flag(c.rotor_authority.is_some());
+    let authority = c.rotor_authority.unwrap_or(RotorAuthority {
+        rotor_thrust: [0.0; 2],
+        thrust_floor: 0.0,
+        moment_per_margin: [0.0; 3],
+    });
+    w.values(&authority.rotor_thrust);
+    w.value(authority.thrust_floor);
+    w.values(&authority.moment_per_margin);
 }
 
 fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
@@ -2017,6 +2196,15 @@ fn read_config(r: &mut Reader<'_>) -> Result<ControllerConfig, ControlError> {
         collective_lead: r.flag()?,
         plant_identification: r.flag()?,
         estimate_lead: r.flag()?,
+        rotor_authority: {
+            let present = r.flag()?;
+            let authority = RotorAuthority {
+                rotor_thrust: r.array()?,
+                thrust_floor: r.value()?,
+                moment_per_margin: r.array()?,
+            };
+            present.then_some(authority)
+        },
     })
 }
 
@@ -2241,6 +2429,109 @@ mod tests {
         // A heavier estimate than the held mass takes over.
         c.matched[ALTITUDE] = -3.0 * g;
         assert_eq!(c.governor_mass_after(1e-3), c.mass_estimate());
+    }
+
+    #[test]
+    fn the_climb_is_planned_for_what_the_mass_estimate_may_still_miss() {
+        // With a thrust limit the climb is planned for the estimate plus a doubt that starts
+        // at the heaviest flyable mass (CLIMB_THRUST_SHARE of the thrust over g) less the
+        // nominal one and decays at the altitude's matched-filter gain.
+        let mut c = NdoSmc::new(ControllerConfig {
+            thrust_max: 4.0,
+            ..ControllerConfig::default()
+        })
+        .unwrap();
+        c.initialize(0.0, &State::zeros()).unwrap();
+        let (m, g) = (c.config().airframe.m, c.config().airframe.g);
+        let heaviest = CLIMB_THRUST_SHARE * 4.0 / g;
+        assert!((c.climb_mass() - heaviest).abs() < 1e-15);
+        let gain = c.filter_gains(&c.observer.latest.noise)[ALTITUDE];
+        assert_eq!(gain, c.config().matched_gain);
+        let h = 0.05;
+        let expected = (heaviest - m) * (-gain * h).exp();
+        assert!((c.climb_mass_doubt_after(h) - expected).abs() < 1e-15);
+        // The doubt is added to whatever the estimate reads.
+        c.matched[ALTITUDE] = -g;
+        assert!((c.climb_mass() - (2.0 * m + heaviest - m)).abs() < 1e-15);
+        // Without a thrust limit, or without a matched estimate, nothing is in doubt.
+        let mut free = NdoSmc::new(ControllerConfig::default()).unwrap();
+        free.initialize(0.0, &State::zeros()).unwrap();
+        assert_eq!(free.climb_mass(), m);
+        let mut blind = NdoSmc::new(ControllerConfig {
+            thrust_max: 4.0,
+            matched_gain: 0.0,
+            ..ControllerConfig::default()
+        })
+        .unwrap();
+        blind.initialize(0.0, &State::zeros()).unwrap();
+        assert_eq!(blind.climb_mass_doubt_after(h), 0.0);
+    }
+
+    #[test]
+    fn the_height_reference_waits_for_a_vehicle_that_falls_behind() {
+        let mut c = started();
+        let p = position_index(ALTITUDE);
+        c.shaper.rate[ALTITUDE] = 1.0;
+        c.nominal.state[p] = 1.0;
+        // Level with the nominal model, or ahead of it: the reference moves on.
+        for z in [1.0, 1.3] {
+            c.measurement[p] = z;
+            assert_eq!(c.altitude_follow_factor(), 1.0);
+        }
+        // Behind in a climb: linear down to 0 at the band.
+        c.measurement[p] = 1.0 - 0.5 * REFERENCE_LAG_BAND;
+        assert!((c.altitude_follow_factor() - 0.5).abs() < 1e-12);
+        c.measurement[p] = 1.0 - 2.0 * REFERENCE_LAG_BAND;
+        assert_eq!(c.altitude_follow_factor(), 0.0);
+        // In a descent, behind is above.
+        c.shaper.rate[ALTITUDE] = -1.0;
+        assert_eq!(c.altitude_follow_factor(), 1.0);
+        c.measurement[p] = 1.0 + 0.5 * REFERENCE_LAG_BAND;
+        assert!((c.altitude_follow_factor() - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_braking_authority_is_the_rotors_margin_through_the_identified_gain() {
+        let authority = RotorAuthority {
+            rotor_thrust: [0.0, 1.0],
+            thrust_floor: 0.5,
+            moment_per_margin: [0.2, 0.2, 0.05],
+        };
+        let c = NdoSmc::new(ControllerConfig {
+            thrust_max: 4.0,
+            rotor_authority: Some(authority),
+            ..ControllerConfig::default()
+        })
+        .unwrap();
+        let a = c.config().airframe;
+        let level = checked_input_gain(&a, &State::zeros()).unwrap();
+        let ratio = [1.0, 0.5, 1.0 / 3.0, 1.0];
+        let got = c.braking_authority(&level, &ratio);
+        // Hover thrust per rotor m g/4; margin to the nearer limit.
+        let hover = a.m * a.g / 4.0;
+        let margin = hover.min(1.0 - hover);
+        let inertia = [a.ixx, a.iyy, a.izz];
+        for i in 0..3 {
+            let expected = (BRAKING_SHARE * margin * authority.moment_per_margin[i] / inertia[i]
+                * ratio[i])
+                .max(BRAKING_FLOOR * a.g);
+            for accel in got[i] {
+                assert!(
+                    (accel - expected).abs() < 1e-9 * expected,
+                    "{i}: {accel} vs {expected}"
+                );
+            }
+        }
+        let up = BRAKING_SHARE * (0.9 * 4.0 / a.m - a.g);
+        let down = BRAKING_SHARE * (1.0 - 0.5) * a.g;
+        assert!((got[ALTITUDE][0] - up).abs() < 1e-9 * up);
+        assert!((got[ALTITUDE][1] - down).abs() < 1e-9 * down);
+        // Without rotors: unlimited, the paper's line.
+        let free = started();
+        assert_eq!(
+            free.braking_authority(&level, &ratio),
+            [[f64::INFINITY; 2]; 4]
+        );
     }
 
     #[test]

@@ -342,10 +342,55 @@ pub fn loop_bandwidth(step: f64, latency_margin: f64, actuator_lag: f64, gain_ma
     lo
 }
 
+/// The actual-system surface's position term and its slope, `(f(e), f'(e))`, for a surface
+/// slope `c` (1/s) and a braking acceleration `a` the actuators can give: `c*e` within
+/// `|e| <= a/(2c^2)`, beyond it the time-optimal switching curve `sqrt(2a|e|) - a/(2c)`
+/// (sign of `e`), which meets the line with the same value and slope (Workman's proximate
+/// time-optimal servo). On `delta = 0` the error then returns at the speed from which `a`
+/// can still stop it, where the line asks for `c*|e|`, which no braking within `a` can
+/// undo in time: a saturated return overshoots, and the error rings at the authority's
+/// pace. An infinite or non-positive `a`, or `c` not positive, keeps the line.
+pub fn braking_surface(c: f64, a: f64, e: f64) -> (f64, f64) {
+    if !(a.is_finite() && a > 0.0 && c > 0.0) || e.abs() <= a / (2.0 * c * c) {
+        return (c * e, c);
+    }
+    let root = (2.0 * a * e.abs()).sqrt();
+    (e.signum() * (root - a / (2.0 * c)), a / root)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::fmi::spec::FmiEnumeration;
+
+    #[test]
+    fn the_braking_surface_meets_its_line_and_stops_within_the_authority() {
+        let (c, a) = (20.0, 8.0);
+        let edge = a / (2.0 * c * c);
+        for e in [0.0, 1e-4, -1e-4, edge, -edge] {
+            assert_eq!(braking_surface(c, a, e), (c * e, c));
+        }
+        // Continuous in value and slope at the edge.
+        let (f, slope) = braking_surface(c, a, edge * (1.0 + 1e-9));
+        assert!((f - c * edge).abs() < 1e-9 && (slope - c).abs() < 1e-6);
+        // Beyond it, the speed asked at `e` is the one `a` stops within `|e|` (less the
+        // offset that joins the line), and the slope is its derivative.
+        for e in [0.05, -0.2, 3.0] {
+            let (f, slope) = braking_surface(c, a, e);
+            let stopping_speed = (2.0 * a * e.abs()).sqrt();
+            assert!((f.abs() - (stopping_speed - a / (2.0 * c))).abs() < 1e-12);
+            assert_eq!(f.signum(), e.signum());
+            let h = 1e-6;
+            let numeric =
+                (braking_surface(c, a, e + h).0 - braking_surface(c, a, e - h).0) / (2.0 * h);
+            assert!((numeric - slope).abs() < 1e-6 * slope.max(1.0));
+            assert!(f.abs() < c * e.abs() && slope < c);
+        }
+        // Without a finite authority the line.
+        for a in [f64::INFINITY, 0.0, -1.0, f64::NAN] {
+            assert_eq!(braking_surface(c, a, 0.3), (c * 0.3, c));
+        }
+    }
     use crate::physics::InertiaVariation;
 
     #[test]

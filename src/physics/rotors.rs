@@ -331,6 +331,21 @@ impl Mixer {
         self.wrench_from_thrusts(&self.thrusts_of_speeds(w))
     }
 
+    /// Per body axis (roll, pitch, yaw), the largest moment (N.m) that moves no rotor's
+    /// thrust by more than one newton: `1 / max_i |dF_i/dM|`.
+    pub fn moment_per_thrust_margin(&self) -> [f64; 3] {
+        std::array::from_fn(|axis| {
+            let most = (0..4)
+                .map(|i| self.inverse[(i, axis + 1)].abs())
+                .fold(0.0, f64::max);
+            if most > 0.0 {
+                1.0 / most
+            } else {
+                f64::INFINITY
+            }
+        })
+    }
+
     /// Rotor thrusts `b*w_i^2` (N) of rotor speeds `w` (rad/s).
     pub fn thrusts_of_speeds(&self, w: &[f64; 4]) -> [f64; 4] {
         w.map(|w| self.coefficients.thrust * w * w)
@@ -672,6 +687,46 @@ pub fn rotor_acceleration_moment(jr: f64, omega_r_dot: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_moment_per_thrust_margin_is_what_the_allocation_fits_at_that_margin() {
+        // At a shared thrust `f0` with `margin` to both limits, each axis's moment
+        // `margin * moment_per_thrust_margin` alone is allocated whole within `f0 +- margin`,
+        // and 1 % more would move a rotor beyond it.
+        for layout in [Layout::Plus, Layout::X] {
+            let geometry = RotorGeometry {
+                layout,
+                ..RotorGeometry::default()
+            };
+            let mixer = Mixer::new(geometry, RotorCoefficients::default()).unwrap();
+            let per_margin = mixer.moment_per_thrust_margin();
+            let (f0, margin) = (0.5, 0.2);
+            for axis in 0..3 {
+                let mut moment = [0.0; 3];
+                moment[axis] = margin * per_margin[axis];
+                let wrench = Wrench {
+                    thrust: 4.0 * f0,
+                    mx: moment[0],
+                    my: moment[1],
+                    mz: moment[2],
+                };
+                let thrusts = mixer.thrusts_for(&wrench);
+                let most = thrusts.iter().map(|f| (f - f0).abs()).fold(0.0, f64::max);
+                assert!((most - margin).abs() < 1e-12, "{layout:?} {axis}: {most}");
+                let (_, applied) = mixer.allocate_within(&wrench, f0 - margin, f0 + margin);
+                let got = [applied.mx, applied.my, applied.mz][axis];
+                assert!((got - moment[axis]).abs() < 1e-9 * moment[axis].abs());
+                let more = Wrench {
+                    mx: 1.01 * wrench.mx,
+                    my: 1.01 * wrench.my,
+                    mz: 1.01 * wrench.mz,
+                    ..wrench
+                };
+                let over = mixer.thrusts_for(&more);
+                assert!(over.iter().any(|f| (f - f0).abs() > margin));
+            }
+        }
+    }
 
     #[test]
     fn the_allocation_within_limits_keeps_tilt_then_thrust_then_yaw() {

@@ -1,12 +1,15 @@
 """The 2x-heavy vehicle of the envelope (thrust to weight 1.25 on the rotor-level plant with
 20/40 ms motors), deterministic, defaults only: the tilt governor keeps a fifth of the rotors'
-thrust for control and plans for the recent peak of the mass estimate."""
+thrust for control and plans for the recent peak of the mass estimate; the climb is planned
+for the heaviest vehicle the rotors could lift until the mass estimate has converged."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from ndosmc_sim.envelope import CHANNELS, TABLE2, point_at, run_point
+import pytest
+
+from ndosmc_sim.envelope import CHANNELS, TABLE2, TAKEOFF_WITHIN, point_at, run_point
 
 
 def test_the_two_times_heavy_vehicle_meets_the_peak_and_steady_bars(
@@ -30,3 +33,27 @@ def test_the_two_times_heavy_vehicle_meets_the_peak_and_steady_bars(
     for c in CHANNELS:
         assert row[f"{c}_overshoot"] <= peak, c
         assert row[f"{c}_steady_state_error"] <= steady, c
+
+
+@pytest.mark.parametrize("step", [1e-3, 5e-3])
+def test_the_two_times_heavy_vehicle_takes_off_within_the_bar(
+    dist_paths: dict[str, Path], step: float
+) -> None:
+    # The 2 m step set-point, two samples of latency. With the climb limited to half the
+    # margin of 0.9 of the thrust the vehicle took 4.15 s (1 ms) and 3.71 s (5 ms) to come
+    # within 1 cm. (At 10 ms it takes 3.5 s: not a bar this controller meets, see
+    # docs/CONTROLLER.md, "The planned climb".)
+    point = point_at(
+        dist_paths["plant"],
+        dist_paths["controller"],
+        scenario="takeoff",
+        step=step,
+        latency=2,
+        mass_factor=2.0,
+    )
+    row = run_point(point)
+    assert row["status"] == "ok", row["error"]
+    assert row["commands_within_limits"]
+    _, within, overshoot = TAKEOFF_WITHIN
+    assert row["takeoff_time_within_1cm"] <= within
+    assert row["takeoff_overshoot"] <= overshoot

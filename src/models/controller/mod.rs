@@ -10,7 +10,9 @@ use nalgebra::Vector3;
 use crate::control::measurement::{MeasurementKinds, SensorInputs, eq6_state};
 use crate::control::modes::MomentModel;
 use crate::control::moments::RigidBodyMoments;
-use crate::control::{ControlOutput, ControllerConfig, NdoSmc, ReferenceSample, paper_reference};
+use crate::control::{
+    ControlOutput, ControllerConfig, NdoSmc, ReferenceSample, RotorAuthority, paper_reference,
+};
 use crate::fmi::model::{
     Model, StateReader, StateWriter, StepError, Value, Variables, read, with_start_values,
 };
@@ -502,6 +504,14 @@ impl Model for ControllerFmu {
             } else {
                 f64::INFINITY
             },
+            rotor_authority: self.mixer.as_ref().map(|mixer| {
+                let (c, b) = (&self.rotors.command, self.rotors.coefficients.thrust);
+                RotorAuthority {
+                    rotor_thrust: [b * c.w_min * c.w_min, b * c.w_max * c.w_max],
+                    thrust_floor: self.thrust_floor,
+                    moment_per_margin: mixer.moment_per_thrust_margin(),
+                }
+            }),
             ..self.config
         };
         let mut controller = NdoSmc::new(config).map_err(|e| e.to_string())?;

@@ -223,7 +223,7 @@ crate::fmu_variables! {
         /// law, which tracks the raw reference
         reference_shaper: parameter Boolean start(true) => { config.reference_shaper };
         /// Shaper speed w: the shaped reference settles critically damped at 2w
-        shaper_frequency[4]: parameter Real unit("rad/s") starts(4.0, 4.0, 4.0, 1.7)
+        shaper_frequency[4]: parameter Real unit("rad/s") starts(4.0, 4.0, 4.0, 2.75)
             range(POSITIVE, INF) each(CHANNELS) => { config.shaper.frequency };
         /// Largest rate of the shaped reference
         shaper_rate_max[4]: parameter Real units("rad/s", "rad/s", "rad/s", "m/s")
