@@ -121,7 +121,8 @@ pub const TILT_THRUST_SHARE: f64 = 0.8;
 pub const GOVERNOR_MASS_HOLD: f64 = 10.0;
 
 /// The share of the rotors' thrust a climb may be planned with (the reference shaper's climb
-/// limit, [`NdoSmc::heaviest_flyable_mass`]): the allocation keeps roll and pitch whole by
+/// limit and the heaviest vehicle it plans for, `NdoSmc::climb_mass`), and the
+/// altitude's upward braking authority ([`NdoSmc::braking_authority`]): the allocation keeps roll and pitch whole by
 /// moving the collective thrust, so the climb needs no more in reserve than the height's own
 /// feedback.
 pub const CLIMB_THRUST_SHARE: f64 = 0.95;
@@ -131,8 +132,9 @@ pub const CLIMB_THRUST_SHARE: f64 = 0.95;
 pub const CLIMB_MARGIN_SHARE: f64 = 0.9;
 
 /// How far (m) the vehicle may fall behind the nominal model before the height's shaped
-/// reference stops ([`NdoSmc::altitude_follow_factor`]); well above the tracking lag of a
-/// vehicle that keeps up (a few centimetres at a 10 ms step with two samples of latency).
+/// reference slows to [`REFERENCE_RATE_FLOOR`] of its rate limit (linearly from no lag on;
+/// `NdoSmc::altitude_follow_factor`); well above the tracking lag of a vehicle that keeps up
+/// (a few centimetres at a 10 ms step with two samples of latency).
 pub const REFERENCE_LAG_BAND: f64 = 0.25;
 
 /// The least share of its rate limit the height's reference keeps while the vehicle is
@@ -163,13 +165,18 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 
 /// The share of the rotors' acceleration authority the actual-system surface plans its
 /// braking with ([`NdoSmc::braking_authority`], [`super::smc::braking_surface`]): the rest is
-/// left for the nominal model's own demand, the other channels and the error of the
-/// estimate it is computed from.
+/// left for the other channels and the error of the estimate it is computed from. (It
+/// overlaps the nominal model's own demand, which in a planned climb takes
+/// [`CLIMB_MARGIN_SHARE`] of the upward margin: a return braked within the curve then
+/// saturates for a moment, which the applied command fed back keeps free of windup.)
 pub const BRAKING_SHARE: f64 = 0.7;
 
-/// The least braking acceleration the surface plans with, as a share of `g`: a vehicle
-/// whose estimate leaves no margin still returns, slowly.
+/// The least braking acceleration of the height the surface plans with, as a share of `g`:
+/// a vehicle whose estimate leaves no margin still returns, slowly.
 pub const BRAKING_FLOOR: f64 = 0.05;
+
+/// The least braking acceleration of roll, pitch and yaw the surface plans with (rad/s2).
+pub const BRAKING_FLOOR_ANGULAR: f64 = 1.0;
 
 /// What the rotors can give, for the braking authority of the actual-system surface: the
 /// FMU's actuator stage sets it with rotor-level actuation.
@@ -424,6 +431,23 @@ impl ControllerConfig {
                 "shaper frequency, rate and acceleration limits (finite, > 0)",
             ));
         }
+        if let Some(rotors) = &self.rotor_authority {
+            let [f_min, f_max] = rotors.rotor_thrust;
+            if !(f_min.is_finite() && f_max.is_finite() && f_min >= 0.0 && f_min < f_max) {
+                return Err(ControlError::InvalidConfig(
+                    "rotor thrust range (finite, 0 <= least < largest)",
+                ));
+            }
+            let floor = rotors.thrust_floor;
+            if !(floor.is_finite() && (0.0..1.0).contains(&floor)) {
+                return Err(ControlError::InvalidConfig("thrust floor (in [0, 1))"));
+            }
+            if !rotors.moment_per_margin.iter().all(|m| *m > 0.0) {
+                return Err(ControlError::InvalidConfig(
+                    "moment per thrust margin (> 0)",
+                ));
+            }
+        }
         GainSchedule::new(&self.airframe, &self.bounds).map(|_| ())
     }
 }
@@ -665,7 +689,12 @@ impl NdoSmc {
         self.bandwidth = f64::INFINITY;
         self.identified_bandwidth = f64::INFINITY;
         self.governor_mass = self.config.airframe.m;
-        self.climb_mass_doubt = self.heaviest_flyable_mass() - self.config.airframe.m;
+        // (Without a matched estimate nothing converges: the climb trusts the nominal mass.)
+        self.climb_mass_doubt = if self.config.matched_gain > 0.0 {
+            self.heaviest_flyable_mass() - self.config.airframe.m
+        } else {
+            0.0
+        };
         self.applied = AppliedHistory::default();
         self.matched = [0.0; 4];
         self.matched_before = [0.0; 4];
@@ -1409,9 +1438,14 @@ impl NdoSmc {
                 let margin = CLIMB_THRUST_SHARE * self.config.thrust_max / self.climb_mass() - a.g;
                 rise[ALTITUDE] = rise[ALTITUDE].min((CLIMB_MARGIN_SHARE * margin).max(0.1));
                 // The height's reference waits for a vehicle that falls behind it.
+                // (Its rate limit in both directions; the climb's acceleration only in a climb:
+                // in a descent `rise` is what brakes, and a reference that cannot brake
+                // cannot wait.)
                 let follow = self.altitude_follow_factor();
                 limits.rate_max[ALTITUDE] *= follow.max(REFERENCE_RATE_FLOOR);
-                rise[ALTITUDE] *= follow;
+                if self.shaper.rate[ALTITUDE] > 0.0 {
+                    rise[ALTITUDE] *= follow;
+                }
             }
             Reference::External {
                 time: self.time,
@@ -1426,21 +1460,20 @@ impl NdoSmc {
 
     /// Per channel, the acceleration of the rate state (upwards, downwards) the
     /// actual-system surface may plan its braking with: [`BRAKING_SHARE`] of what the rotors
-    /// give, at least [`BRAKING_FLOOR`] g; infinite without [`ControllerConfig::rotor_authority`].
-    /// `gain` is the law's input gain at the measured state, `ratio` the identified
-    /// input-gain ratios.
+    /// give, at least [`BRAKING_FLOOR_ANGULAR`] (roll, pitch, yaw) or [`BRAKING_FLOOR`] g
+    /// (altitude); infinite without [`ControllerConfig::rotor_authority`]. `gain` is the law's
+    /// input gain at the measured state, `ratio` the identified input-gain ratios.
     ///
     /// Roll, pitch and yaw: the moment every rotor's margin from the hover thrust of the
     /// estimated mass allows, through the identified gain (an inertia 3x the nominal one
-    /// has a third of the authority). Altitude: up, `0.9 T_max` (a tenth kept, as the climb
-    /// limit) over the estimated mass less `g`; down, `g` less the thrust floor's share.
+    /// has a third of the authority). Altitude: up, [`CLIMB_THRUST_SHARE`] of the thrust over
+    /// the estimated mass less `g`; down, `g` less the thrust floor's share.
     pub fn braking_authority(&self, gain: &[f64; 4], ratio: &[f64; 4]) -> [[f64; 2]; 4] {
         let Some(rotors) = self.config.rotor_authority else {
             return [[f64::INFINITY; 2]; 4];
         };
         let a = &self.config.airframe;
-        let least = BRAKING_FLOOR * a.g;
-        let share = |accel: f64| (BRAKING_SHARE * accel).max(least);
+        let share = |accel: f64, least: f64| (BRAKING_SHARE * accel).max(least);
         let mass = self.mass_estimate();
         let [f_min, f_max] = rotors.rotor_thrust;
         // The projection of the thrust on the vertical (gain = cos(phi) cos(theta)/m_n).
@@ -1449,12 +1482,14 @@ impl NdoSmc {
         let margin = (hover - f_min).min(f_max - hover).max(0.0);
         let mut authority = [[0.0; 2]; 4];
         for (i, item) in authority.iter_mut().enumerate().take(ALTITUDE) {
-            let accel = share(gain[i] * ratio[i] * margin * rotors.moment_per_margin[i] / a.l);
+            let accel = gain[i] * ratio[i] * margin * rotors.moment_per_margin[i] / a.l;
+            let accel = share(accel, BRAKING_FLOOR_ANGULAR);
             *item = [accel, accel];
         }
-        let up = 0.9 * self.config.thrust_max * tilt / mass - a.g;
+        let least = BRAKING_FLOOR * a.g;
+        let up = CLIMB_THRUST_SHARE * self.config.thrust_max * tilt / mass - a.g;
         let down = a.g - rotors.thrust_floor * self.weight_estimate() * tilt / mass;
-        authority[ALTITUDE] = [share(up), share(down)];
+        authority[ALTITUDE] = [share(up, least), share(down, least)];
         authority
     }
 
@@ -1508,8 +1543,12 @@ impl NdoSmc {
     /// leaves it further behind, at that limit.
     fn altitude_follow_factor(&self) -> f64 {
         let p = position_index(ALTITUDE);
-        let direction = self.shaper.rate[ALTITUDE].signum();
-        let behind = (self.nominal.state[p] - self.measurement[p]) * direction;
+        let rate = self.shaper.rate[ALTITUDE];
+        if rate == 0.0 {
+            // (At rest the reference has not gone anywhere to wait in.)
+            return 1.0;
+        }
+        let behind = (self.nominal.state[p] - self.measurement[p]) * rate.signum();
         if behind.is_finite() {
             (1.0 - behind.max(0.0) / REFERENCE_LAG_BAND).clamp(0.0, 1.0)
         } else {
@@ -2035,7 +2074,6 @@ impl NdoSmc {
         if !(controller.climb_mass_doubt.is_finite() && controller.climb_mass_doubt >= 0.0) {
             return Err(ControlError::CorruptState("climb mass doubt"));
         }
-
         let mut latency = LatencyIdentifier {
             measured: r.array()?,
             measured_power: r.array()?,
@@ -2468,6 +2506,107 @@ mod tests {
     }
 
     #[test]
+    fn the_law_brakes_a_large_error_within_the_authority_of_its_direction() {
+        // The actual-system surface's position term is the braking curve with the upward
+        // authority for an error above the nominal model, the downward one below it, and the
+        // paper's line without rotors or for the traditional SMC.
+        let authority = RotorAuthority {
+            rotor_thrust: [0.0, 1.0],
+            thrust_floor: 0.5,
+            moment_per_margin: [0.2, 0.2, 0.05],
+        };
+        let rotors = ControllerConfig {
+            thrust_max: 4.0,
+            rotor_authority: Some(authority),
+            ..ControllerConfig::default()
+        };
+        let loops = ChannelLoops {
+            bandwidth: [60.0; 4],
+            surface_slope: [20.0; 4],
+            reaching_gain: [40.0; 4],
+        };
+        let p = position_index(ALTITUDE);
+        for (config, braked) in [(rotors, true), (ControllerConfig::default(), false)] {
+            let mut c = NdoSmc::new(config).unwrap();
+            c.initialize(0.0, &State::zeros()).unwrap();
+            let u_n = [0.0, 0.0, 0.0, c.config().airframe.hover_thrust()];
+            let gain = checked_input_gain(&c.config().airframe, &State::zeros()).unwrap();
+            let authority = c.braking_authority(&gain, &c.input_gain_ratios());
+            for (error, side) in [(0.2, 0), (-0.2, 1)] {
+                let mut x = State::zeros();
+                x[p] = error;
+                let law = c
+                    .actual_system_law(&x, Target::Nominal(&u_n), &[0.0; 4], 1.0, &loops, None)
+                    .unwrap();
+                let expected = if braked {
+                    braking_surface(20.0, authority[ALTITUDE][side], error).0
+                } else {
+                    20.0 * error
+                };
+                assert!(
+                    (law.delta[ALTITUDE] - expected).abs() < 1e-12,
+                    "{error}: {}",
+                    law.delta[ALTITUDE]
+                );
+                if braked {
+                    assert!(law.delta[ALTITUDE].abs() < 20.0 * 0.2);
+                }
+                let reference = ReferenceSample {
+                    value: [0.0; 4],
+                    rate: [0.0; 4],
+                    accel: [0.0; 4],
+                };
+                let traditional = c
+                    .actual_system_law(
+                        &x,
+                        Target::Reference(&reference),
+                        &[0.0; 4],
+                        1.0,
+                        &loops,
+                        None,
+                    )
+                    .unwrap();
+                assert!((traditional.delta[ALTITUDE] - 20.0 * error).abs() < 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn the_shaped_climb_takes_its_share_of_the_margin_and_waits_for_the_vehicle() {
+        // The shaped climb's acceleration: CLIMB_MARGIN_SHARE of the margin CLIMB_THRUST_SHARE
+        // of the thrust leaves for the planned mass (the floor 0.1 m/s2 while the doubt
+        // leaves none), scaled by the follow factor in a climb.
+        let mut c = NdoSmc::new(ControllerConfig {
+            thrust_max: 2.5,
+            ..ControllerConfig::default()
+        })
+        .unwrap();
+        c.initialize(0.0, &State::zeros()).unwrap();
+        let accel = |c: &NdoSmc| match c.reference_over(1e-3) {
+            Reference::External { sample, .. } => sample.accel[ALTITUDE],
+            Reference::Paper => panic!("the shaper is on"),
+        };
+        let (m, g) = (c.config().airframe.m, c.config().airframe.g);
+        let planned = |mass: f64| CLIMB_MARGIN_SHARE * (CLIMB_THRUST_SHARE * 2.5 / mass - g);
+        // At the start the doubt is the heaviest flyable mass: no margin, the floor.
+        assert!((c.climb_mass() - CLIMB_THRUST_SHARE * 2.5 / g).abs() < 1e-15);
+        assert!((accel(&c) - 0.1).abs() < 1e-12, "{}", accel(&c));
+        // The doubt gone: the margin of the nominal mass (3.04 m/s2, below the 5 m/s2 limit).
+        c.climb_mass_doubt = 0.0;
+        assert!(
+            (accel(&c) - planned(m)).abs() < 1e-12,
+            "{} vs {}",
+            accel(&c),
+            planned(m)
+        );
+        // Climbing with the vehicle half the band behind the nominal model: half of it.
+        let p = position_index(ALTITUDE);
+        c.shaper.rate[ALTITUDE] = 0.1;
+        c.measurement[p] = c.nominal.state[p] - 0.5 * REFERENCE_LAG_BAND;
+        assert!((accel(&c) - 0.5 * planned(m)).abs() < 1e-9, "{}", accel(&c));
+    }
+
+    #[test]
     fn the_height_reference_waits_for_a_vehicle_that_falls_behind() {
         let mut c = started();
         let p = position_index(ALTITUDE);
@@ -2488,6 +2627,32 @@ mod tests {
         assert_eq!(c.altitude_follow_factor(), 1.0);
         c.measurement[p] = 1.0 + 0.5 * REFERENCE_LAG_BAND;
         assert!((c.altitude_follow_factor() - 0.5).abs() < 1e-12);
+        // At rest there is nothing to wait for.
+        c.shaper.rate[ALTITUDE] = 0.0;
+        assert_eq!(c.altitude_follow_factor(), 1.0);
+    }
+
+    #[test]
+    fn a_descending_reference_that_waits_can_still_brake() {
+        // Waiting scales the rate limit both ways, the climb's acceleration only in a climb:
+        // in a descent that acceleration is what brakes. With the vehicle a band above the
+        // nominal model the descending reference slows to its rate floor.
+        let mut c = NdoSmc::new(ControllerConfig {
+            thrust_max: 4.0,
+            ..ControllerConfig::default()
+        })
+        .unwrap();
+        c.initialize(0.0, &State::zeros()).unwrap();
+        c.climb_mass_doubt = 0.0;
+        let p = position_index(ALTITUDE);
+        c.shaper.value[ALTITUDE] = 3.0;
+        c.shaper.rate[ALTITUDE] = -1.0;
+        c.nominal.state[p] = 3.0;
+        c.measurement[p] = 3.0 + 2.0 * REFERENCE_LAG_BAND;
+        let Reference::External { sample, .. } = c.reference_over(1e-3) else {
+            panic!("the shaper is on");
+        };
+        assert!(sample.accel[ALTITUDE] > 0.0, "{}", sample.accel[ALTITUDE]);
     }
 
     #[test]
@@ -2514,7 +2679,7 @@ mod tests {
         for i in 0..3 {
             let expected = (BRAKING_SHARE * margin * authority.moment_per_margin[i] / inertia[i]
                 * ratio[i])
-                .max(BRAKING_FLOOR * a.g);
+                .max(BRAKING_FLOOR_ANGULAR);
             for accel in got[i] {
                 assert!(
                     (accel - expected).abs() < 1e-9 * expected,
@@ -2522,7 +2687,7 @@ mod tests {
                 );
             }
         }
-        let up = BRAKING_SHARE * (0.9 * 4.0 / a.m - a.g);
+        let up = BRAKING_SHARE * (CLIMB_THRUST_SHARE * 4.0 / a.m - a.g);
         let down = BRAKING_SHARE * (1.0 - 0.5) * a.g;
         assert!((got[ALTITUDE][0] - up).abs() < 1e-9 * up);
         assert!((got[ALTITUDE][1] - down).abs() < 1e-9 * down);
@@ -2694,11 +2859,26 @@ mod tests {
     #[test]
     fn save_and_load_round_trip() {
         let plant = Plant::default();
-        for config in [ControllerConfig::default(), ControllerConfig::paper()] {
+        let with_rotors = ControllerConfig {
+            thrust_max: 4.0,
+            rotor_authority: Some(RotorAuthority {
+                rotor_thrust: [0.0, 1.0],
+                thrust_floor: 0.5,
+                moment_per_margin: [0.2, 0.2, 0.05],
+            }),
+            ..ControllerConfig::default()
+        };
+        for config in [
+            ControllerConfig::default(),
+            ControllerConfig::paper(),
+            with_rotors,
+        ] {
             let mut c = NdoSmc::new(config).unwrap();
             c.initialize(0.0, &State::zeros()).unwrap();
             let mut x = State::zeros();
             run(&mut c, &plant, &mut x, 25, 1e-3);
+            // (With rotors the climb's doubt is still decaying: a state worth restoring.)
+            assert_eq!(c.climb_mass_doubt > 0.0, config.thrust_max.is_finite());
             c.set_external_reference(&ReferenceSample {
                 value: [0.1; 4],
                 rate: [0.2; 4],

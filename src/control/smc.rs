@@ -362,6 +362,7 @@ pub fn braking_surface(c: f64, a: f64, e: f64) -> (f64, f64) {
 mod tests {
     use super::*;
     use crate::fmi::spec::FmiEnumeration;
+    use crate::physics::InertiaVariation;
 
     #[test]
     fn the_braking_surface_meets_its_line_and_stops_within_the_authority() {
@@ -391,7 +392,6 @@ mod tests {
             assert_eq!(braking_surface(c, a, 0.3), (c * 0.3, c));
         }
     }
-    use crate::physics::InertiaVariation;
 
     #[test]
     fn loop_bandwidth_solves_the_phase_budget() {

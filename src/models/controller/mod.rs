@@ -279,8 +279,7 @@ impl ControllerFmu {
             }
             Some(mixer) => {
                 let c = &self.rotors.command;
-                let b = self.rotors.coefficients.thrust;
-                let (f_min, f_max) = (b * c.w_min * c.w_min, b * c.w_max * c.w_max);
+                let (f_min, f_max) = self.rotor_thrust_range();
                 let wanted = Wrench {
                     thrust: wanted.thrust.max(self.collective_thrust_floor()),
                     ..wanted
@@ -319,6 +318,12 @@ impl ControllerFmu {
     /// The applied command of the current time.
     pub fn actuated(&self) -> &Actuated {
         &self.actuated
+    }
+
+    /// The least and largest thrust (N) of one rotor: `b w^2` at the command's speed range.
+    fn rotor_thrust_range(&self) -> (f64, f64) {
+        let (c, b) = (&self.rotors.command, self.rotors.coefficients.thrust);
+        (b * c.w_min * c.w_min, b * c.w_max * c.w_max)
     }
 
     /// The motors' slower time constant, and the one the lead makes of it.
@@ -499,15 +504,14 @@ impl Model for ControllerFmu {
             },
             collective_lead: self.mixer.is_some() && self.lead_is_active(),
             thrust_max: if self.mixer.is_some() {
-                let c = &self.rotors.command;
-                4.0 * self.rotors.coefficients.thrust * c.w_max * c.w_max
+                4.0 * self.rotor_thrust_range().1
             } else {
                 f64::INFINITY
             },
             rotor_authority: self.mixer.as_ref().map(|mixer| {
-                let (c, b) = (&self.rotors.command, self.rotors.coefficients.thrust);
+                let (f_min, f_max) = self.rotor_thrust_range();
                 RotorAuthority {
-                    rotor_thrust: [b * c.w_min * c.w_min, b * c.w_max * c.w_max],
+                    rotor_thrust: [f_min, f_max],
                     thrust_floor: self.thrust_floor,
                     moment_per_margin: mixer.moment_per_thrust_margin(),
                 }
