@@ -2271,6 +2271,17 @@ mod tests {
         x
     }
 
+    /// A controller started at rest whose rotors give `thrust_max` (N) in all.
+    fn with_thrust_limit(thrust_max: f64) -> NdoSmc {
+        let mut c = NdoSmc::new(ControllerConfig {
+            thrust_max,
+            ..ControllerConfig::default()
+        })
+        .unwrap();
+        c.initialize(0.0, &State::zeros()).unwrap();
+        c
+    }
+
     fn started() -> NdoSmc {
         let mut c = NdoSmc::new(ControllerConfig::default()).unwrap();
         c.initialize(0.0, &State::zeros()).unwrap();
@@ -2441,12 +2452,7 @@ mod tests {
         // With a thrust limit the smallest tilt cosine is the governor's mass over
         // TILT_THRUST_SHARE of the thrust; that mass jumps to a heavier estimate at once and
         // decays from it at GOVERNOR_MASS_HOLD, never below the estimate.
-        let mut c = NdoSmc::new(ControllerConfig {
-            thrust_max: 4.0,
-            ..ControllerConfig::default()
-        })
-        .unwrap();
-        c.initialize(0.0, &State::zeros()).unwrap();
+        let mut c = with_thrust_limit(4.0);
         let (m, g) = (c.config().airframe.m, c.config().airframe.g);
         assert_eq!(c.governor_mass, m);
         // A residual of -g at hover reads twice the nominal mass.
@@ -2474,12 +2480,7 @@ mod tests {
         // With a thrust limit the climb is planned for the estimate plus a doubt that starts
         // at the heaviest flyable mass (CLIMB_THRUST_SHARE of the thrust over g) less the
         // nominal one and decays at the altitude's matched-filter gain.
-        let mut c = NdoSmc::new(ControllerConfig {
-            thrust_max: 4.0,
-            ..ControllerConfig::default()
-        })
-        .unwrap();
-        c.initialize(0.0, &State::zeros()).unwrap();
+        let mut c = with_thrust_limit(4.0);
         let (m, g) = (c.config().airframe.m, c.config().airframe.g);
         let heaviest = CLIMB_THRUST_SHARE * 4.0 / g;
         assert!((c.climb_mass() - heaviest).abs() < 1e-15);
@@ -2576,12 +2577,7 @@ mod tests {
         // The shaped climb's acceleration: CLIMB_MARGIN_SHARE of the margin CLIMB_THRUST_SHARE
         // of the thrust leaves for the planned mass (the floor 0.1 m/s2 while the doubt
         // leaves none), scaled by the follow factor in a climb.
-        let mut c = NdoSmc::new(ControllerConfig {
-            thrust_max: 2.5,
-            ..ControllerConfig::default()
-        })
-        .unwrap();
-        c.initialize(0.0, &State::zeros()).unwrap();
+        let mut c = with_thrust_limit(2.5);
         let accel = |c: &NdoSmc| match c.reference_over(1e-3) {
             Reference::External { sample, .. } => sample.accel[ALTITUDE],
             Reference::Paper => panic!("the shaper is on"),
@@ -2637,12 +2633,7 @@ mod tests {
         // Waiting scales the rate limit both ways, the climb's acceleration only in a climb:
         // in a descent that acceleration is what brakes. With the vehicle a band above the
         // nominal model the descending reference slows to its rate floor.
-        let mut c = NdoSmc::new(ControllerConfig {
-            thrust_max: 4.0,
-            ..ControllerConfig::default()
-        })
-        .unwrap();
-        c.initialize(0.0, &State::zeros()).unwrap();
+        let mut c = with_thrust_limit(4.0);
         c.climb_mass_doubt = 0.0;
         let p = position_index(ALTITUDE);
         c.shaper.value[ALTITUDE] = 3.0;
