@@ -121,10 +121,10 @@ pub const TILT_THRUST_SHARE: f64 = 0.8;
 pub const GOVERNOR_MASS_HOLD: f64 = 10.0;
 
 /// The share of the rotors' thrust a climb may be planned with (the reference shaper's climb
-/// limit and the heaviest vehicle it plans for, `NdoSmc::climb_mass`), and the
-/// altitude's upward braking authority ([`NdoSmc::braking_authority`]): the allocation keeps roll and pitch whole by
-/// moving the collective thrust, so the climb needs no more in reserve than the height's own
-/// feedback.
+/// limit and the heaviest vehicle it plans for, `NdoSmc::climb_mass`), and the altitude's
+/// upward braking authority ([`NdoSmc::braking_authority`]): the allocation keeps roll and
+/// pitch whole by moving the collective thrust, so the climb needs no more in reserve than
+/// the height's own feedback.
 pub const CLIMB_THRUST_SHARE: f64 = 0.95;
 
 /// The share of the thrust margin ([`CLIMB_THRUST_SHARE`] of the thrust less the weight) the
