@@ -1572,6 +1572,10 @@ impl NdoSmc {
     /// fell below the true mass while the estimate was still rising, and under noise the
     /// shaped climb ran 0.6 m ahead of the vehicle.
     fn climb_mass_doubt_after(&self, h: f64) -> f64 {
+        if self.climb_mass_doubt == 0.0 {
+            // (Nothing in doubt, as without a thrust limit: no loop to evaluate for the gain.)
+            return 0.0;
+        }
         let gain = self.filter_gains(&self.observer.latest.noise)[ALTITUDE];
         if gain.is_nan() || gain <= 0.0 {
             // (No matched estimate: nothing converges, nothing to plan for.)
@@ -2271,21 +2275,30 @@ mod tests {
         x
     }
 
-    /// A controller started at rest whose rotors give `thrust_max` (N) in all.
-    fn with_thrust_limit(thrust_max: f64) -> NdoSmc {
-        let mut c = NdoSmc::new(ControllerConfig {
-            thrust_max,
-            ..ControllerConfig::default()
-        })
-        .unwrap();
+    /// Rotors of 0 to 1 N each (4 N in all) with the default thrust floor.
+    const TEST_ROTORS: RotorAuthority = RotorAuthority {
+        rotor_thrust: [0.0, 1.0],
+        thrust_floor: 0.5,
+        moment_per_margin: [0.2, 0.2, 0.05],
+    };
+
+    /// A controller of `config` started at rest at the origin.
+    fn started_with(config: ControllerConfig) -> NdoSmc {
+        let mut c = NdoSmc::new(config).unwrap();
         c.initialize(0.0, &State::zeros()).unwrap();
         c
     }
 
+    /// A controller started at rest whose rotors give `thrust_max` (N) in all.
+    fn with_thrust_limit(thrust_max: f64) -> NdoSmc {
+        started_with(ControllerConfig {
+            thrust_max,
+            ..ControllerConfig::default()
+        })
+    }
+
     fn started() -> NdoSmc {
-        let mut c = NdoSmc::new(ControllerConfig::default()).unwrap();
-        c.initialize(0.0, &State::zeros()).unwrap();
-        c
+        started_with(ControllerConfig::default())
     }
 
     /// Runs `steps` Gauss-Seidel steps against the default plant.
@@ -2300,13 +2313,10 @@ mod tests {
     }
 
     fn with_timing(output_timing: OutputTiming) -> NdoSmc {
-        let mut c = NdoSmc::new(ControllerConfig {
+        started_with(ControllerConfig {
             output_timing,
             ..ControllerConfig::default()
         })
-        .unwrap();
-        c.initialize(0.0, &State::zeros()).unwrap();
-        c
     }
 
     /// Runs `steps` Gauss-Seidel steps against the default plant measured `latency` steps
@@ -2511,11 +2521,7 @@ mod tests {
         // The actual-system surface's position term is the braking curve with the upward
         // authority for an error above the nominal model, the downward one below it, and the
         // paper's line without rotors or for the traditional SMC.
-        let authority = RotorAuthority {
-            rotor_thrust: [0.0, 1.0],
-            thrust_floor: 0.5,
-            moment_per_margin: [0.2, 0.2, 0.05],
-        };
+        let authority = TEST_ROTORS;
         let rotors = ControllerConfig {
             thrust_max: 4.0,
             rotor_authority: Some(authority),
@@ -2648,11 +2654,7 @@ mod tests {
 
     #[test]
     fn the_braking_authority_is_the_rotors_margin_through_the_identified_gain() {
-        let authority = RotorAuthority {
-            rotor_thrust: [0.0, 1.0],
-            thrust_floor: 0.5,
-            moment_per_margin: [0.2, 0.2, 0.05],
-        };
+        let authority = TEST_ROTORS;
         let c = NdoSmc::new(ControllerConfig {
             thrust_max: 4.0,
             rotor_authority: Some(authority),
@@ -2852,11 +2854,7 @@ mod tests {
         let plant = Plant::default();
         let with_rotors = ControllerConfig {
             thrust_max: 4.0,
-            rotor_authority: Some(RotorAuthority {
-                rotor_thrust: [0.0, 1.0],
-                thrust_floor: 0.5,
-                moment_per_margin: [0.2, 0.2, 0.05],
-            }),
+            rotor_authority: Some(TEST_ROTORS),
             ..ControllerConfig::default()
         };
         for config in [
